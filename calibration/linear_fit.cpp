@@ -1,0 +1,50 @@
+#include "calibration/linear_fit.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dca::calibration {
+
+std::optional<double> LinearFit::invert(double y) const {
+  if (slope == 0.0) return std::nullopt;
+  return (y - intercept) / slope;
+}
+
+LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size()) throw std::invalid_argument("fit_linear: x and y differ in length");
+  if (x.size() < 2) throw std::invalid_argument("fit_linear: need at least two points");
+  const double n = static_cast<double>(x.size());
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw std::invalid_argument("fit_linear: non-finite value");
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= n;
+  my /= n;
+  double sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  if (sxx == 0) throw std::invalid_argument("fit_linear: all x are equal");
+  LinearFit f;
+  f.n = x.size();
+  f.slope = sxy / sxx;
+  f.intercept = my - f.slope * mx;
+  double ss_res = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = y[i] - (f.slope * x[i] + f.intercept);
+    ss_res += e * e;
+  }
+  f.r2 = syy > 0 ? 1.0 - ss_res / syy : 1.0;
+  if (x.size() > 2) {
+    const double s2 = ss_res / (n - 2);
+    f.slope_stderr = std::sqrt(s2 / sxx);
+    f.intercept_stderr = std::sqrt(s2 * (1.0 / n + mx * mx / sxx));
+  }
+  return f;
+}
+
+}  // namespace dca::calibration

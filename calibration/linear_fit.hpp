@@ -1,0 +1,23 @@
+// Ordinary least-squares line y = slope x + intercept, with R^2; used for the
+// alpha1 -> gamma calibration (Bao et al. Fig. 3b find gamma linear in alpha1).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace dca::calibration {
+
+struct LinearFit {
+  double slope = 0, intercept = 0, r2 = 0;
+  double slope_stderr = 0, intercept_stderr = 0;
+  std::size_t n = 0;
+  // x for a given y; empty when the line is flat.
+  std::optional<double> invert(double y) const;
+};
+
+// Throws std::invalid_argument for fewer than two points, mismatched sizes,
+// non-finite values or all-equal x.
+LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace dca::calibration

@@ -1,0 +1,41 @@
+// Monaghan artificial viscosity, Eqs. 10-12 of Bao et al. (arXiv:1804.02770),
+// after Monaghan (1992), Annu. Rev. Astron. Astrophys. 30:543:
+//   Pi_ij = (-alpha cbar mu + beta mu^2) / rhobar   if v_ij . x_ij < 0, else 0,
+//   mu = h v_ij . x_ij / (r^2 + 0.01 h^2).
+// Its effective kinematic viscosity in 2D is about alpha h c / 8 (MODEL.md); it is
+// the only dissipation in the bulk, the material eta enters only Ca and Eq. 18.
+#pragma once
+
+#include <array>
+
+#include "core/params.hpp"
+
+namespace dca::core {
+
+struct NoViscosity {
+  static constexpr bool enabled = false;
+};
+
+struct MonaghanViscosity {
+  static constexpr bool enabled = true;
+  double alpha;
+  double beta;
+
+  static constexpr std::array<ParamSpec<MonaghanViscosity>, 2> kParams{{
+      {"alpha", "-", 1.0, 0.0, 100.0, false, false, "linear (bulk) coefficient",
+       &MonaghanViscosity::alpha},
+      {"beta", "-", 0.0, 0.0, 100.0, false, false, "quadratic (shock) coefficient",
+       &MonaghanViscosity::beta},
+  }};
+
+  // Pi_ij for one pair; the caller passes the pair averages cbar and rhobar.
+  double pi(double vx, double r2, double h, double cbar, double rhobar) const {
+    if (vx >= 0.0) return 0.0;
+    const double mu = h * vx / (r2 + 0.01 * h * h);
+    return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  }
+  // Effective kinematic viscosity used for the viscous time-step limit.
+  double nu_effective(double h, double c) const { return alpha * h * c / 8.0; }
+};
+
+}  // namespace dca::core

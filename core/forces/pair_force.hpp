@@ -1,0 +1,44 @@
+// The pairwise cohesion/adhesion force behind one interface: a closed set of
+// named laws. The law is chosen once per run (std::visit outside the pair loop),
+// so the loop is compiled per law and a switched-off force costs nothing.
+#pragma once
+
+#include <array>
+#include <string>
+#include <variant>
+
+#include "core/forces/pair_liu_meakin_huang.hpp"
+#include "core/forces/pair_potential.hpp"
+#include "core/forces/pair_tartakovsky_panchenko.hpp"
+#include "core/types.hpp"
+
+namespace dca::core {
+
+struct NoPairForce {
+  static constexpr bool enabled = false;
+  static constexpr const char* kName = "none";
+  double range() const { return 0.0; }
+  double f(double) const { return 0.0; }
+};
+
+using PairLaw = std::variant<NoPairForce, TartakovskyPanchenko, PaperPotential, LiuMeakinHuang>;
+
+// alpha_ij by phase pair (J): liquid-liquid alpha1, liquid-solid alpha2. Rows
+// for solid i are zero because solids are not moved by forces.
+struct PairStrengths {
+  double alpha1 = 0.0;
+  double alpha2 = 0.0;
+  double of(Phase i, Phase j) const {
+    if (i != Phase::liquid) return 0.0;
+    return j == Phase::liquid ? alpha1 : alpha2;
+  }
+};
+
+// Mean-field integrals of a law's force per unit alpha, f(r), at uniform number
+// density n = 1/L0^2 in 2D (sharp interface, no SPH pressure):
+//   virial pressure  P = (n^2 / 4) int 2 pi r^2 f dr,
+//   surface tension  gamma = -(n^2 / 3) int r^3 f dr   (half-plane separation work).
+double mean_field_virial_per_alpha(const PairLaw& law, double L0);
+double mean_field_gamma_per_alpha(const PairLaw& law, double L0);
+
+}  // namespace dca::core

@@ -1,0 +1,51 @@
+// Spline-combination pairwise force after Liu, Meakin & Huang (2006),
+// Comput. Mater. Sci. 36:179 (and Tartakovsky & Meakin 2005):
+//   F_ij = S (alpha_ij / L0) [ C w(r/h1) - w(r/h2) ] r_hat_ij,
+// w the dimensionless cubic spline of Eq. 15. The force itself (not a potential)
+// is the spline combination, so it has a hard core (F(0) > 0). C = 0 (default)
+// means zero mean-field virial, C = (h2/h1)^(dim+1). Kept as a named variant for
+// comparison; with a range of ~3 L0 it freezes (MODEL.md).
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "core/kernels.hpp"
+#include "core/params.hpp"
+
+namespace dca::core {
+
+struct LiuMeakinHuang {
+  static constexpr bool enabled = true;
+  static constexpr const char* kName = "liu_meakin_huang";
+  double S;
+  double C;
+  double h1_over_h;
+  double h2_over_h;
+
+  static constexpr std::array<ParamSpec<LiuMeakinHuang>, 4> kParams{{
+      {"S", "-", 2.0e-3, 0.0, 1e6, false, false, "strength", &LiuMeakinHuang::S},
+      {"C", "-", 0.0, 0.0, 1e6, false, false,
+       "repulsive amplitude; 0 = zero mean-field virial (auto)", &LiuMeakinHuang::C},
+      {"h1_over_h", "-", 0.25, 0.0, 10.0, true, false, "repulsive spline width / h",
+       &LiuMeakinHuang::h1_over_h},
+      {"h2_over_h", "-", 0.5, 0.0, 10.0, true, false, "attractive spline width / h",
+       &LiuMeakinHuang::h2_over_h},
+  }};
+
+  double h1 = 0, h2 = 0, amp = 0, scale = 0;
+  int dim = 2;
+  void prepare(double h, double L0) {
+    h1 = h1_over_h * h;
+    h2 = h2_over_h * h;
+    amp = C > 0.0 ? C : std::pow(h2 / h1, dim + 1);
+    scale = S / L0;
+  }
+  double range() const { return 2.0 * (h1 > h2 ? h1 : h2); }
+  double f(double r) const {
+    using W = CubicSplineKernel<2>;
+    return scale * (amp * W::shape(r / h1) - W::shape(r / h2));
+  }
+};
+
+}  // namespace dca::core

@@ -1,0 +1,94 @@
+#include "core/probes/droplet_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <complex>
+#include <numbers>
+#include <vector>
+
+namespace dca::core {
+
+template <int Dim>
+DropletMeasurement measure_droplet(const Particles<Dim>& p, double margin, double L0) {
+  using V = Vec<Dim>;
+  DropletMeasurement d;
+  V centre = V::Zero();
+  double mass = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid) continue;
+    centre += p.m[i] * p.x[i];
+    mass += p.m[i];
+    d.kinetic_energy += 0.5 * p.m[i] * p.v[i].squaredNorm();
+  }
+  if (mass <= 0) return d;
+  centre /= mass;
+  const double unit_volume = Dim == 2 ? std::numbers::pi : 4.0 / 3.0 * std::numbers::pi;
+  auto radius_at = [&](double rho) { return std::pow(mass / (rho * unit_volume), 1.0 / Dim); };
+
+  // Two passes: the first radius uses the mean liquid density, the second the
+  // bulk density, which the edge does not bias.
+  double rho_mean = 0;
+  std::size_t n_liq = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == Phase::liquid) rho_mean += p.rho[i], ++n_liq;
+  rho_mean /= static_cast<double>(n_liq);
+  double r_bulk = radius_at(rho_mean) - margin;
+  // A droplet smaller than twice the margin still gets a bulk: its inner half.
+  if (r_bulk < 0.5 * radius_at(rho_mean)) r_bulk = 0.5 * radius_at(rho_mean);
+  double rho_b = 0, p_eos = 0, p_vir = 0;
+  std::size_t nb = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid || (p.x[i] - centre).norm() >= r_bulk) continue;
+    rho_b += p.rho[i];
+    p_eos += p.p[i];
+    p_vir += p.p_vir[i];
+    ++nb;
+  }
+  if (nb == 0) return d;
+  d.bulk_count = nb;
+  d.rho_bulk = rho_b / nb;
+  d.pressure_eos_bulk = p_eos / nb;
+  d.pressure_virial_bulk = p_vir / nb;
+  d.pressure_bulk = d.pressure_eos_bulk + d.pressure_virial_bulk;
+  d.radius = radius_at(d.rho_bulk);
+  d.gamma = d.pressure_bulk * d.radius / (Dim - 1);
+  d.v_rms = std::sqrt(2.0 * d.kinetic_energy / mass);
+
+  if constexpr (Dim == 2) {
+    const int nbins = std::clamp(static_cast<int>(2 * std::numbers::pi * d.radius / (1.5 * L0)), 16, 512);
+    std::vector<double> rmax(nbins, -1.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.phase[i] != Phase::liquid) continue;
+      const V dx = p.x[i] - centre;
+      const double phi = std::atan2(dx[1], dx[0]) + std::numbers::pi;
+      const int b = std::min(nbins - 1, static_cast<int>(phi / (2 * std::numbers::pi) * nbins));
+      rmax[b] = std::max(rmax[b], dx.norm());
+    }
+    double filled_mean = 0;
+    int filled = 0;
+    for (double r : rmax)
+      if (r >= 0) filled_mean += r, ++filled;
+    filled_mean /= std::max(filled, 1);
+    for (double& r : rmax)
+      if (r < 0) r = filled_mean;
+    double worst = 0;
+    for (int k = 2; k <= nbins / 4; ++k) {
+      std::complex<double> c = 0;
+      for (int b = 0; b < nbins; ++b) {
+        const double phi = (b + 0.5) * 2 * std::numbers::pi / nbins;
+        c += rmax[b] * std::polar(1.0, -k * phi);
+      }
+      worst = std::max(worst, 2.0 * std::abs(c) / nbins);
+    }
+    d.shape_error = worst / d.radius;
+  } else {
+    d.shape_error = std::numeric_limits<double>::quiet_NaN();
+  }
+  return d;
+}
+
+template DropletMeasurement measure_droplet<2>(const Particles<2>&, double, double);
+template DropletMeasurement measure_droplet<3>(const Particles<3>&, double, double);
+
+}  // namespace dca::core

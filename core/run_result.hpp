@@ -1,0 +1,59 @@
+// What a run returns: its termination reason, samples and a summary. A run that
+// went unstable is a result with that reason, never an exit or a silent value.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dca::core {
+
+enum class Termination { time_limit, steady, step_limit, unstable_nan, escaped_domain };
+
+inline const char* to_string(Termination t) {
+  switch (t) {
+    case Termination::time_limit: return "time_limit";
+    case Termination::steady: return "steady";
+    case Termination::step_limit: return "step_limit";
+    case Termination::unstable_nan: return "unstable_nan";
+    case Termination::escaped_domain: return "escaped_domain";
+  }
+  return "unknown";
+}
+inline bool is_failure(Termination t) {
+  return t == Termination::unstable_nan || t == Termination::escaped_domain;
+}
+
+struct Sample {
+  double t = 0;
+  long step = 0;
+  std::vector<std::pair<std::string, double>> values;
+  double get(const std::string& key) const {
+    for (const auto& [k, v] : values)
+      if (k == key) return v;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+struct RunResult {
+  Termination reason = Termination::time_limit;
+  std::string detail;
+  long steps = 0;
+  double t = 0;
+  double wall_s = 0;
+  std::size_t particles = 0;
+  double neighbours_mean = 0;
+  std::vector<Sample> samples;
+  std::map<std::string, double> summary;  // e.g. gamma, radius, pressure_bulk, shape_error
+};
+
+struct Progress {
+  long steps;
+  double t, t_max, wall_s, steps_per_s;
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+}  // namespace dca::core

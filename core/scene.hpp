@@ -1,0 +1,148 @@
+// A Scene is the complete, typed description of one run: material, resolution,
+// the forces it turns on (by name), geometry, time stepping, probes, stop rule
+// and output. SI units; 2D quantities are per unit depth.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/forces/artificial_viscosity.hpp"
+#include "core/forces/gravity.hpp"
+#include "core/forces/pair_force.hpp"
+#include "core/params.hpp"
+#include "core/types.hpp"
+
+namespace dca::core {
+
+struct Material {
+  double rho0, sound_speed, chi, eta;
+  static constexpr std::array<ParamSpec<Material>, 4> kParams{{
+      {"rho0", "kg/m^3", 997.0, 0.0, 1e5, true, false, "reference density", &Material::rho0},
+      {"sound_speed", "m/s", 3.0, 0.0, 1e5, true, false, "artificial sound speed c",
+       &Material::sound_speed},
+      {"chi", "-", 7.0, 1.0, 20.0, false, false, "Tait exponent", &Material::chi},
+      {"eta", "Pa s", 0.04, 0.0, 1e3, true, false,
+       "bulk viscosity for Ca and Eq. 18 (not a force)", &Material::eta},
+  }};
+};
+
+struct Resolution {
+  double L0, h_over_L0;
+  static constexpr std::array<ParamSpec<Resolution>, 2> kParams{{
+      {"L0", "m", 2.5e-5, 0.0, 1.0, true, false, "initial particle spacing", &Resolution::L0},
+      {"h_over_L0", "-", 3.0, 0.0, 10.0, true, false, "smoothing length h / L0",
+       &Resolution::h_over_L0},
+  }};
+  double h() const { return h_over_L0 * L0; }
+};
+
+struct KernelSpec {
+  std::string type = "gaussian";  // only the Gaussian drives the SPH sums for now
+  double cutoff_over_h;
+  static constexpr std::array<ParamSpec<KernelSpec>, 1> kParams{{
+      {"cutoff_over_h", "-", 3.0, 1.0, 6.0, false, false, "kernel cut-off r_c / h",
+       &KernelSpec::cutoff_over_h},
+  }};
+};
+
+struct PairForceSpec {
+  PairLaw law;  // holds the law's own declared parameters
+  PairStrengths strengths;
+};
+struct PairStrengthParams {  // alpha1/alpha2 declared once for every law
+  double alpha1, alpha2;
+  static constexpr std::array<ParamSpec<PairStrengthParams>, 2> kParams{{
+      {"alpha1", "J", 5.42e-4, 0.0, 1.0, false, false, "liquid-liquid strength",
+       &PairStrengthParams::alpha1},
+      {"alpha2", "J", 5.69e-4, 0.0, 1.0, false, false, "liquid-solid strength",
+       &PairStrengthParams::alpha2},
+  }};
+};
+
+struct Forces {
+  bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests
+  std::optional<MonaghanViscosity> artificial_viscosity;
+  std::optional<PairForceSpec> pair_force;
+  std::optional<Gravity> gravity;
+};
+
+// An axis-aligned block of particles on a square lattice of spacing L0;
+// cell centres at origin + (k + 1/2) L0.
+struct Block {
+  Phase phase = Phase::liquid;
+  std::array<double, 3> origin{0, 0, 0};
+  std::array<int, 3> cells{1, 1, 1};
+  std::array<double, 3> velocity{0, 0, 0};
+};
+
+struct TimeSpec {
+  double dt;  // 0 = adaptive (CFL)
+  double cfl_sound, cfl_force, cfl_viscous, t_max, max_steps;
+  static constexpr std::array<ParamSpec<TimeSpec>, 6> kParams{{
+      {"dt", "s", 0.0, 0.0, 1.0, false, false, "fixed time step; 0 = adaptive CFL", &TimeSpec::dt},
+      {"cfl_sound", "-", 0.25, 0.0, 1.0, true, false, "dt <= cfl_sound h / (c + v_max)",
+       &TimeSpec::cfl_sound},
+      {"cfl_force", "-", 0.25, 0.0, 1.0, true, false, "dt <= cfl_force sqrt(h / a_max)",
+       &TimeSpec::cfl_force},
+      {"cfl_viscous", "-", 0.125, 0.0, 1.0, true, false, "dt <= cfl_viscous h^2 / nu",
+       &TimeSpec::cfl_viscous},
+      {"t_max", "s", 0.02, 0.0, 1e3, true, false, "simulated time limit", &TimeSpec::t_max},
+      {"max_steps", "-", 1e9, 1.0, 1e12, false, true, "step limit", &TimeSpec::max_steps},
+  }};
+};
+
+// Free-droplet probe: bulk pressure (EOS + pair virial), radius, shape error,
+// gamma = P_bulk R / (Dim - 1) (Young-Laplace, Eq. 21; one radius in 2D).
+struct DropletProbeSpec {
+  double every, bulk_margin_over_h;
+  static constexpr std::array<ParamSpec<DropletProbeSpec>, 2> kParams{{
+      {"every", "steps", 20.0, 1.0, 1e9, false, true, "sampling cadence", &DropletProbeSpec::every},
+      {"bulk_margin_over_h", "-", 3.0, 0.0, 100.0, false, false,
+       "bulk region: r < R - margin (edge excluded)", &DropletProbeSpec::bulk_margin_over_h},
+  }};
+};
+
+// Stop when the windowed mean of gamma changes by less than rel_tol between two
+// consecutive windows and fluctuates within the last window by less than rel_std
+// (standard deviation / mean), after t_min, with the shape error below max_shape_error.
+struct SteadySpec {
+  double window, rel_tol, rel_std, t_min, max_shape_error;
+  static constexpr std::array<ParamSpec<SteadySpec>, 5> kParams{{
+      {"window", "s", 2e-3, 0.0, 1e3, true, false, "averaging window", &SteadySpec::window},
+      {"rel_tol", "-", 0.01, 0.0, 1.0, true, false, "relative change between windows",
+       &SteadySpec::rel_tol},
+      {"rel_std", "-", 0.02, 0.0, 1.0, true, false, "std / mean within the last window",
+       &SteadySpec::rel_std},
+      {"t_min", "s", 4e-3, 0.0, 1e3, false, false, "earliest stop", &SteadySpec::t_min},
+      {"max_shape_error", "-", 0.02, 0.0, 1.0, true, false, "shape error required",
+       &SteadySpec::max_shape_error},
+  }};
+};
+
+struct VtkSpec {
+  double every;  // s of simulated time; 0 = off
+  std::string dir = "out/vtk";
+  static constexpr std::array<ParamSpec<VtkSpec>, 1> kParams{{
+      {"every", "s", 0.0, 0.0, 1e3, false, false, "output interval; 0 = off", &VtkSpec::every},
+  }};
+};
+
+struct Scene {
+  std::string name = "scene";
+  int dimension = 2;
+  Material material = with_defaults<Material>();
+  Resolution resolution = with_defaults<Resolution>();
+  KernelSpec kernel = with_defaults<KernelSpec>();
+  Forces forces;
+  std::vector<Block> blocks;
+  TimeSpec time = with_defaults<TimeSpec>();
+  std::optional<DropletProbeSpec> droplet_probe;
+  std::optional<SteadySpec> steady;
+  VtkSpec vtk = with_defaults<VtkSpec>();
+  double domain_margin = 10.0;  // particles farther than this many extents escape
+  unsigned threads = 0;         // OpenMP threads; 0 = runtime default
+};
+
+}  // namespace dca::core

@@ -1,0 +1,35 @@
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/scene_io/scene_json.hpp"
+
+namespace dca::core {
+
+void apply_override(nlohmann::json& j, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("", "override '" + assignment + "' is not of the form key.path=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    value = text;
+  }
+  nlohmann::json* node = &j;
+  std::stringstream ss(key);
+  std::string part, path;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (parts[k].empty()) throw SceneError("", "override key '" + key + "' has an empty part");
+    path += "/" + parts[k];
+    if (!node->is_object()) throw SceneError(path, "override descends into a non-object");
+    if (k + 1 == parts.size())
+      (*node)[parts[k]] = value;
+    else
+      node = &(*node)[parts[k]];
+  }
+}
+
+}  // namespace dca::core

@@ -1,0 +1,317 @@
+#include "core/scene_io/scene_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace dca::core {
+namespace {
+
+using nlohmann::json;
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+[[noreturn]] void unknown_key(const std::string& path, const std::string& key,
+                              const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  std::string msg = "unknown key '" + key + "'";
+  if (!best.empty() && best_d <= std::max<std::size_t>(2, key.size() / 3))
+    msg += " (did you mean '" + best + "'?)";
+  msg += "; known keys:";
+  for (const auto& k : known) msg += " " + k;
+  throw SceneError(path + "/" + key, msg);
+}
+
+void require_object(const json& j, const std::string& path) {
+  if (!j.is_object()) throw SceneError(path.empty() ? "/" : path, std::string("expected an object, got ") + j.type_name());
+}
+
+double number_at(const json& v, const std::string& path) {
+  if (!v.is_number()) throw SceneError(path, std::string("expected a number, got ") + v.type_name());
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw SceneError(path, "value is not finite");
+  return x;
+}
+
+// Fills a T from its declared table: defaults, then the object's members, each
+// range-checked. Keys in `extra` are allowed and left to the caller.
+template <class T>
+T parse_params(const json& j, const std::string& path, const std::vector<std::string>& extra = {}) {
+  require_object(j, path);
+  T t = with_defaults<T>();
+  std::vector<std::string> known(extra);
+  for (const auto& s : T::kParams) known.emplace_back(s.name);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const auto spec = std::find_if(T::kParams.begin(), T::kParams.end(),
+                                   [&](const auto& s) { return s.name == it.key(); });
+    if (spec == T::kParams.end()) {
+      if (std::find(extra.begin(), extra.end(), it.key()) != extra.end()) continue;
+      unknown_key(path, it.key(), known);
+    }
+    const std::string p = path + "/" + it.key();
+    const double x = number_at(it.value(), p);
+    if (!spec->admits(x)) {
+      std::ostringstream msg;
+      msg << "value " << x << " is out of range; allowed " << spec->range_text() << " "
+          << spec->unit << " (" << spec->description << ")";
+      throw SceneError(p, msg.str());
+    }
+    t.*(spec->field) = x;
+  }
+  return t;
+}
+
+template <class T>
+json params_to_json(const T& t) {
+  json j = json::object();
+  for (const auto& s : T::kParams) j[std::string(s.name)] = t.*(s.field);
+  return j;
+}
+
+void check_keys(const json& j, const std::string& path, const std::vector<std::string>& known) {
+  require_object(j, path);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (std::find(known.begin(), known.end(), it.key()) == known.end()) unknown_key(path, it.key(), known);
+}
+
+std::string string_at(const json& v, const std::string& path) {
+  if (!v.is_string()) throw SceneError(path, std::string("expected a string, got ") + v.type_name());
+  return v.get<std::string>();
+}
+
+template <class A>
+A array_at(const json& v, const std::string& path, int dim, bool integer, double lo, double hi) {
+  if (!v.is_array() || static_cast<int>(v.size()) != dim)
+    throw SceneError(path, "expected an array of " + std::to_string(dim) + " numbers");
+  A a{};
+  for (int d = 0; d < dim; ++d) {
+    const std::string p = path + "/" + std::to_string(d);
+    const double x = number_at(v[d], p);
+    if ((integer && std::floor(x) != x) || x < lo || x > hi) {
+      std::ostringstream msg;
+      msg << "value " << x << " is out of range; allowed [" << lo << ", " << hi << "]"
+          << (integer ? " (integer)" : "");
+      throw SceneError(p, msg.str());
+    }
+    a[d] = static_cast<typename A::value_type>(x);
+  }
+  return a;
+}
+
+const std::vector<std::string> kLawNames = {"tartakovsky_panchenko", "paper_potential", "liu_meakin_huang"};
+
+PairForceSpec parse_pair_force(const json& j, const std::string& path) {
+  require_object(j, path);
+  const std::string law = j.contains("law") ? string_at(j["law"], path + "/law") : kLawNames[0];
+  std::vector<std::string> extra = {"law"};
+  for (const auto& s : PairStrengthParams::kParams) extra.emplace_back(s.name);
+  PairForceSpec spec;
+  json strengths = json::object(), own = json::object();
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (it.key() == "law") continue;
+    const bool is_strength = std::any_of(PairStrengthParams::kParams.begin(), PairStrengthParams::kParams.end(),
+                                         [&](const auto& s) { return s.name == it.key(); });
+    (is_strength ? strengths : own)[it.key()] = it.value();
+  }
+  const auto st = parse_params<PairStrengthParams>(strengths, path);
+  spec.strengths = {st.alpha1, st.alpha2};
+  if (law == "tartakovsky_panchenko")
+    spec.law = parse_params<TartakovskyPanchenko>(own, path, extra);
+  else if (law == "paper_potential")
+    spec.law = parse_params<PaperPotential>(own, path, extra);
+  else if (law == "liu_meakin_huang")
+    spec.law = parse_params<LiuMeakinHuang>(own, path, extra);
+  else
+    throw SceneError(path + "/law", "unknown law '" + law +
+                                        "'; known: tartakovsky_panchenko, paper_potential, liu_meakin_huang");
+  return spec;
+}
+
+}  // namespace
+
+Scene parse_scene(const json& j) {
+  check_keys(j, "", {"name", "description", "dimension", "material", "resolution", "kernel", "forces",
+                     "geometry", "time", "probes", "stop", "output", "threads"});
+  Scene s;
+  if (j.contains("name")) s.name = string_at(j["name"], "/name");
+  if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
+    throw SceneError("/name", "must be a non-empty name without path separators");
+  if (j.contains("description")) string_at(j["description"], "/description");
+  if (j.contains("dimension")) {
+    const double d = number_at(j["dimension"], "/dimension");
+    if (d != 2) throw SceneError("/dimension", "only dimension 2 is built; allowed [2, 2]");
+  }
+  if (j.contains("threads")) {
+    const double t = number_at(j["threads"], "/threads");
+    if (t < 0 || t > 1024 || std::floor(t) != t) throw SceneError("/threads", "allowed [0, 1024] (integer; 0 = default)");
+    s.threads = static_cast<unsigned>(t);
+  }
+  if (j.contains("material")) s.material = parse_params<Material>(j["material"], "/material");
+  if (j.contains("resolution")) s.resolution = parse_params<Resolution>(j["resolution"], "/resolution");
+  if (j.contains("kernel")) {
+    s.kernel = parse_params<KernelSpec>(j["kernel"], "/kernel", {"type"});
+    if (j["kernel"].contains("type")) s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
+    if (s.kernel.type != "gaussian")
+      throw SceneError("/kernel/type", "unknown kernel '" + s.kernel.type + "'; known: gaussian");
+  }
+  if (!j.contains("forces")) throw SceneError("/forces", "required: the forces the scene uses, by name");
+  {
+    const json& f = j["forces"];
+    check_keys(f, "/forces", {"pressure", "artificial_viscosity", "pair_force", "gravity"});
+    s.forces.pressure = f.contains("pressure");
+    if (s.forces.pressure) check_keys(f["pressure"], "/forces/pressure", {});
+    if (f.contains("artificial_viscosity"))
+      s.forces.artificial_viscosity =
+          parse_params<MonaghanViscosity>(f["artificial_viscosity"], "/forces/artificial_viscosity");
+    if (f.contains("pair_force")) s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
+    if (f.contains("gravity")) s.forces.gravity = parse_params<Gravity>(f["gravity"], "/forces/gravity");
+  }
+  if (!j.contains("geometry")) throw SceneError("/geometry", "required: at least one particle block");
+  {
+    const json& g = j["geometry"];
+    check_keys(g, "/geometry", {"blocks", "domain_margin"});
+    if (g.contains("domain_margin")) {
+      s.domain_margin = number_at(g["domain_margin"], "/geometry/domain_margin");
+      if (!(s.domain_margin > 0) || s.domain_margin > 1e3)
+        throw SceneError("/geometry/domain_margin", "allowed (0, 1000] extents");
+    }
+    if (!g.contains("blocks") || !g["blocks"].is_array() || g["blocks"].empty())
+      throw SceneError("/geometry/blocks", "required: a non-empty array of blocks");
+    for (std::size_t k = 0; k < g["blocks"].size(); ++k) {
+      const std::string p = "/geometry/blocks/" + std::to_string(k);
+      const json& b = g["blocks"][k];
+      check_keys(b, p, {"phase", "origin", "cells", "velocity"});
+      Block blk;
+      if (b.contains("phase")) {
+        const std::string ph = string_at(b["phase"], p + "/phase");
+        if (ph == "liquid") blk.phase = Phase::liquid;
+        else if (ph == "solid") blk.phase = Phase::solid;
+        else throw SceneError(p + "/phase", "unknown phase '" + ph + "'; known: liquid, solid");
+      }
+      if (!b.contains("cells")) throw SceneError(p + "/cells", "required: particles per axis");
+      const auto cells = array_at<std::array<double, 2>>(b["cells"], p + "/cells", 2, true, 1, 1e5);
+      if (cells[0] * cells[1] > 5e7) throw SceneError(p + "/cells", "more than 5e7 particles in one block");
+      blk.cells = {static_cast<int>(cells[0]), static_cast<int>(cells[1]), 1};
+      if (b.contains("origin")) {
+        const auto o = array_at<std::array<double, 2>>(b["origin"], p + "/origin", 2, false, -1e3, 1e3);
+        blk.origin = {o[0], o[1], 0};
+      }
+      if (b.contains("velocity")) {
+        const auto v = array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
+        blk.velocity = {v[0], v[1], 0};
+      }
+      s.blocks.push_back(blk);
+    }
+  }
+  if (j.contains("time")) s.time = parse_params<TimeSpec>(j["time"], "/time");
+  if (j.contains("probes")) {
+    check_keys(j["probes"], "/probes", {"droplet"});
+    if (j["probes"].contains("droplet"))
+      s.droplet_probe = parse_params<DropletProbeSpec>(j["probes"]["droplet"], "/probes/droplet");
+  }
+  if (j.contains("stop")) {
+    check_keys(j["stop"], "/stop", {"steady"});
+    if (j["stop"].contains("steady")) s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
+    if (s.steady && !s.droplet_probe)
+      throw SceneError("/stop/steady", "needs a probe that measures gamma (/probes/droplet)");
+  }
+  if (j.contains("output")) {
+    check_keys(j["output"], "/output", {"vtk"});
+    if (j["output"].contains("vtk")) {
+      s.vtk = parse_params<VtkSpec>(j["output"]["vtk"], "/output/vtk", {"dir"});
+      if (j["output"]["vtk"].contains("dir")) s.vtk.dir = string_at(j["output"]["vtk"]["dir"], "/output/vtk/dir");
+    }
+  }
+  return s;
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw SceneError("", "cannot open '" + path + "'");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw SceneError("", "'" + path + "' is empty");
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError("", "'" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  json j = read_json_file(path);
+  if (!j.is_object()) throw SceneError("/", "a scene file must hold a JSON object");
+  for (const auto& o : overrides) apply_override(j, o);
+  return parse_scene(j);
+}
+
+json scene_to_json(const Scene& s) {
+  json j;
+  j["name"] = s.name;
+  j["dimension"] = s.dimension;
+  j["threads"] = s.threads;
+  j["material"] = params_to_json(s.material);
+  j["resolution"] = params_to_json(s.resolution);
+  j["kernel"] = params_to_json(s.kernel);
+  j["kernel"]["type"] = s.kernel.type;
+  json f = json::object();
+  if (s.forces.pressure) f["pressure"] = json::object();
+  if (s.forces.artificial_viscosity) f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
+  if (s.forces.pair_force) {
+    const auto& pf = *s.forces.pair_force;
+    json pj = std::visit(
+        [](const auto& l) {
+          using L = std::decay_t<decltype(l)>;
+          if constexpr (std::is_same_v<L, NoPairForce>) return json::object();
+          else {
+            json o = params_to_json(l);
+            o["law"] = L::kName;
+            return o;
+          }
+        },
+        pf.law);
+    pj["alpha1"] = pf.strengths.alpha1;
+    pj["alpha2"] = pf.strengths.alpha2;
+    f["pair_force"] = pj;
+  }
+  if (s.forces.gravity) f["gravity"] = params_to_json(*s.forces.gravity);
+  j["forces"] = f;
+  json blocks = json::array();
+  for (const auto& b : s.blocks)
+    blocks.push_back({{"phase", b.phase == Phase::liquid ? "liquid" : "solid"},
+                      {"origin", {b.origin[0], b.origin[1]}},
+                      {"cells", {b.cells[0], b.cells[1]}},
+                      {"velocity", {b.velocity[0], b.velocity[1]}}});
+  j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
+  j["time"] = params_to_json(s.time);
+  if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
+  if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
+  j["output"]["vtk"] = params_to_json(s.vtk);
+  j["output"]["vtk"]["dir"] = s.vtk.dir;
+  return j;
+}
+
+}  // namespace dca::core

@@ -1,0 +1,24 @@
+// Scene JSON <-> typed Scene. Every field is validated against its declared
+// ParamSpec; errors name the JSON pointer, the allowed range and, for unknown
+// keys, the closest known key.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+
+namespace dca::core {
+
+Scene parse_scene(const nlohmann::json& j);
+// Reads a scene file, applies "key.path=value" overrides, then validates.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+nlohmann::json read_json_file(const std::string& path);
+// The fully resolved scene (every default filled in): what a run record stores.
+nlohmann::json scene_to_json(const Scene& s);
+// "forces.pair_force.alpha1=3e-4": sets that member, creating objects as needed.
+// The value is read as JSON when it parses (numbers, true, [1,2]) else as a string.
+void apply_override(nlohmann::json& j, const std::string& assignment);
+
+}  // namespace dca::core

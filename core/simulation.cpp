@@ -1,0 +1,286 @@
+#include "core/simulation.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include "core/errors.hpp"
+#include "core/forces/pressure_gradient.hpp"
+#include "core/vtk_writer.hpp"
+
+namespace dca::core {
+
+template <int Dim>
+Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
+  if (scene.dimension != Dim) throw SceneError("/dimension", "engine built for another dimension");
+  h_ = scene.resolution.h();
+  kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
+  eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi};
+  if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
+  if (scene.forces.pair_force) {
+    law_ = scene.forces.pair_force->law;
+    alpha_ = scene.forces.pair_force->strengths;
+    std::visit(
+        [&](auto& l) {
+          if constexpr (!std::is_same_v<std::decay_t<decltype(l)>, NoPairForce>) {
+            l.dim = Dim;
+            l.prepare(h_, scene.resolution.L0);
+          }
+        },
+        law_);
+  }
+  if (scene.forces.gravity) {
+    const auto& g = *scene.forces.gravity;
+    const double gv[3] = {g.gx, g.gy, g.gz};
+    for (int d = 0; d < Dim; ++d) gravity_[d] = gv[d];
+  }
+  search_radius_ = std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
+  build_particles();
+
+  // The domain: the initial bounding box grown by domain_margin extents on each
+  // side. A particle outside it has escaped (a blow-up, or a free flight).
+  domain_lo_ = p_.x[0];
+  domain_hi_ = p_.x[0];
+  for (const auto& x : p_.x) domain_lo_ = domain_lo_.cwiseMin(x), domain_hi_ = domain_hi_.cwiseMax(x);
+  const V extent = (domain_hi_ - domain_lo_).cwiseMax(V::Constant(search_radius_));
+  domain_lo_ -= scene.domain_margin * extent;
+  domain_hi_ += scene.domain_margin * extent;
+
+  refresh();
+  const auto lim = dt_limits();
+  if (scene.time.dt > 0 && scene.time.dt > lim.min() * (1 + 1e-12)) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "fixed dt = %.4g s exceeds the CFL limit %.4g s (sound %.4g, force %.4g, viscous "
+                  "%.4g); use dt <= %.4g or 0 for adaptive",
+                  scene.time.dt, lim.min(), lim.sound, lim.force, lim.viscous, lim.min());
+    throw SceneError("/time/dt", buf);
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::build_particles() {
+  const double L0 = scene_.resolution.L0;
+  const double mass = scene_.material.rho0 * std::pow(L0, Dim);
+  for (const auto& b : scene_.blocks) {
+    std::array<int, 3> n = b.cells;
+    for (int d = Dim; d < 3; ++d) n[d] = 1;
+    V vel;
+    for (int d = 0; d < Dim; ++d) vel[d] = b.velocity[d];
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const int idx[3] = {i, j, k};
+          V x;
+          for (int d = 0; d < Dim; ++d) x[d] = b.origin[d] + (idx[d] + 0.5) * L0;
+          p_.add(x, vel, mass, b.phase);
+        }
+  }
+  if (p_.size() == 0) throw SceneError("/geometry/blocks", "the scene has no particles");
+}
+
+template <int Dim>
+void Simulation<Dim>::refresh() {
+  cells_.build(p_, search_radius_);
+  compute_density();
+  compute_pressure();
+  compute_accelerations();
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_density() {
+  const double rc2 = kernel_.support() * kernel_.support();
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+  for (long i = 0; i < n; ++i) {
+    const V xi = p_.x[i];
+    double rho = 0;
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        const double r2 = (xi - p_.x[j]).squaredNorm();
+        if (r2 < rc2) rho += p_.m[j] * kernel_.w(r2);
+      }
+    });
+    p_.rho[i] = rho;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_pressure() {
+  for (std::size_t i = 0; i < p_.size(); ++i) p_.p[i] = eos_.pressure(p_.rho[i]);
+}
+
+template <int Dim>
+template <bool Pressure, class Law, class Viscosity>
+void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) {
+  const double rk2 = kernel_.support() * kernel_.support();
+  double rf2 = 0;
+  if constexpr (Law::enabled) rf2 = law.range() * law.range();
+  const double c = eos_.c, h = h_;
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for schedule(dynamic, 256) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+  for (long i = 0; i < n; ++i) {
+    if (p_.phase[i] != Phase::liquid) {
+      p_.a[i] = V::Zero();
+      continue;
+    }
+    const V xi = p_.x[i], vi = p_.v[i];
+    const double rhoi = p_.rho[i], pri = p_.p[i] / (rhoi * rhoi), inv_mi = 1.0 / p_.m[i];
+    const Phase phi = p_.phase[i];
+    V acc = gravity_;
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        const V dx = xi - p_.x[j];
+        const double r2 = dx.squaredNorm();
+        if (r2 == 0.0) continue;  // self
+        if (r2 < rk2) {
+          const double gw = kernel_.dwdr_over_r(r2);
+          double s = 0;
+          if constexpr (Pressure) s = PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
+          if constexpr (Viscosity::enabled)
+            s += visc.pi((vi - p_.v[j]).dot(dx), r2, h, c, 0.5 * (rhoi + p_.rho[j]));
+          acc -= (p_.m[j] * s * gw) * dx;
+        }
+        if constexpr (Law::enabled) {
+          if (r2 < rf2) {
+            const double r = std::sqrt(r2);
+            acc += (alpha_.of(phi, p_.phase[j]) * law.f(r) * inv_mi / r) * dx;
+          }
+        }
+      }
+    });
+    p_.a[i] = acc;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_accelerations() {
+  std::visit(
+      [&](const auto& law, const auto& visc) {
+        if (scene_.forces.pressure)
+          accelerations_loop<true>(law, visc);
+        else
+          accelerations_loop<false>(law, visc);
+      },
+      law_, visc_);
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_virial_pressure() {
+  std::visit(
+      [&](const auto& law) {
+        using Law = std::decay_t<decltype(law)>;
+        const long n = static_cast<long>(p_.size());
+        if constexpr (!Law::enabled) {
+          for (long i = 0; i < n; ++i) p_.p_vir[i] = 0;
+        } else {
+          const double rf2 = law.range() * law.range();
+#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+          for (long i = 0; i < n; ++i) {
+            const V xi = p_.x[i];
+            double w = 0;
+            cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+              for (std::uint32_t j = b; j < e; ++j) {
+                const double r2 = (xi - p_.x[j]).squaredNorm();
+                if (r2 == 0.0 || r2 >= rf2) continue;
+                const double r = std::sqrt(r2);
+                w += alpha_.of(p_.phase[i], p_.phase[j]) * law.f(r) * r;
+              }
+            });
+            // Virial: P = n / (2 Dim) sum_j r_ij F_ij, n = rho_i / m_i.
+            p_.p_vir[i] = p_.rho[i] / p_.m[i] / (2.0 * Dim) * w;
+          }
+        }
+      },
+      law_);
+}
+
+template <int Dim>
+TimeStepLimits Simulation<Dim>::dt_limits() const {
+  const auto& ts = scene_.time;
+  TimeStepLimits lim;
+  lim.sound = ts.cfl_sound * h_ / (eos_.c + v_max_);
+  lim.force = a_max_ > 0 ? ts.cfl_force * std::sqrt(h_ / a_max_) : kInf;
+  const double nu = std::visit(
+      [&](const auto& v) {
+        if constexpr (std::decay_t<decltype(v)>::enabled) return v.nu_effective(h_, eos_.c);
+        return 0.0;
+      },
+      visc_);
+  lim.viscous = nu > 0 ? ts.cfl_viscous * h_ * h_ / nu : kInf;
+  return lim;
+}
+
+template <int Dim>
+bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
+  double vmax2 = 0, amax2 = 0;
+  bool finite = true, inside = true;
+  const long n = static_cast<long>(p_.size());
+  for (long i = 0; i < n; ++i) {
+    const double v2 = p_.v[i].squaredNorm(), a2 = p_.a[i].squaredNorm();
+    if (!std::isfinite(v2) || !std::isfinite(a2) || !p_.x[i].allFinite()) finite = false;
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, a2);
+    for (int d = 0; d < Dim; ++d)
+      if (p_.x[i][d] < domain_lo_[d] || p_.x[i][d] > domain_hi_[d]) inside = false;
+  }
+  v_max_ = std::sqrt(vmax2);
+  a_max_ = std::sqrt(amax2);
+  if (!finite) {
+    why = Termination::unstable_nan;
+    detail = "non-finite position, velocity or acceleration at step " + std::to_string(steps_);
+    return false;
+  }
+  if (!inside) {
+    why = Termination::escaped_domain;
+    detail = "a particle left the domain at step " + std::to_string(steps_);
+    return false;
+  }
+  return true;
+}
+
+template <int Dim>
+bool Simulation<Dim>::step() {
+  dt_ = scene_.time.dt > 0 ? scene_.time.dt : dt_limits().min();
+  const double half = 0.5 * dt_;
+  const long n = static_cast<long>(p_.size());
+  for (long i = 0; i < n; ++i) {
+    if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
+    p_.x[i] += dt_ * p_.v[i];  // solids move with their prescribed velocity
+  }
+  // Positions must be finite and inside before the grid is built on them.
+  if (!check_state(fail_reason_, fail_detail_)) return false;
+  refresh();
+  for (long i = 0; i < n; ++i)
+    if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
+  t_ += dt_;
+  ++steps_;
+  return check_state(fail_reason_, fail_detail_);
+}
+
+template <int Dim>
+double Simulation<Dim>::neighbours_mean() {
+  const double rc2 = kernel_.support() * kernel_.support();
+  double total = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    cells_.for_each_neighbour(p_, i, [&](std::uint32_t, double r2) { total += (r2 < rc2); });
+  return total / static_cast<double>(p_.size());
+}
+
+template <int Dim>
+DropletMeasurement Simulation<Dim>::measure_droplet() {
+  compute_virial_pressure();
+  const double margin = scene_.droplet_probe ? scene_.droplet_probe->bulk_margin_over_h * h_ : 3 * h_;
+  return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
+}
+
+template <int Dim>
+void Simulation<Dim>::write_vtk(const std::string& path) const {
+  write_vtk_points<Dim>(p_, path);
+}
+
+template class Simulation<2>;
+
+}  // namespace dca::core

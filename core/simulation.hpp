@@ -1,0 +1,84 @@
+// One SPH simulation of a Scene: weakly compressible SPH with summation density
+// (Bao et al., arXiv:1804.02770, Eqs. 5-14, 20), kick-drift-kick time stepping.
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "core/cell_list.hpp"
+#include "core/forces/artificial_viscosity.hpp"
+#include "core/forces/pair_force.hpp"
+#include "core/forces/tait_eos.hpp"
+#include "core/kernels.hpp"
+#include "core/particles.hpp"
+#include "core/probes/droplet_probe.hpp"
+#include "core/run_result.hpp"
+#include "core/scene.hpp"
+
+namespace dca::core {
+
+struct TimeStepLimits {
+  double sound, force, viscous;
+  double min() const { return std::min(sound, std::min(force, viscous)); }
+};
+
+template <int Dim>
+class Simulation {
+ public:
+  using V = Vec<Dim>;
+  // Builds the particles and evaluates the initial forces. Throws SceneError for
+  // a scene that cannot run (no particles, fixed dt above the CFL limit, ...).
+  explicit Simulation(const Scene& scene);
+
+  // Steps until the stop rule, the time limit or an instability.
+  RunResult run(const ProgressFn& progress = {});
+  // One kick-drift-kick step; returns false (and sets failure()) on instability.
+  bool step();
+
+  Termination failure() const { return fail_reason_; }
+  const std::string& failure_detail() const { return fail_detail_; }
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  double dt() const { return dt_; }
+  TimeStepLimits dt_limits() const;
+  const Particles<Dim>& particles() const { return p_; }
+  Particles<Dim>& particles() { return p_; }
+  const Scene& scene() const { return scene_; }
+  double neighbours_mean();
+
+  // Recomputes density, pressure and accelerations for the current positions
+  // (after a caller edited particles, e.g. in tests).
+  void refresh();
+  DropletMeasurement measure_droplet();
+  void write_vtk(const std::string& path) const;
+
+ private:
+  using Visc = std::variant<NoViscosity, MonaghanViscosity>;
+  void build_particles();
+  void compute_density();
+  void compute_pressure();
+  void compute_accelerations();
+  template <bool Pressure, class Law, class Viscosity>
+  void accelerations_loop(const Law& law, const Viscosity& visc);
+  void compute_virial_pressure();
+  bool check_state(Termination& why, std::string& detail);
+
+  Scene scene_;
+  Particles<Dim> p_;
+  CellList<Dim> cells_;
+  GaussianKernel<Dim> kernel_;
+  TaitEos eos_;
+  PairLaw law_;
+  PairStrengths alpha_;
+  Visc visc_;
+  V gravity_ = V::Zero();
+  double search_radius_ = 0, h_ = 0;
+  double t_ = 0, dt_ = 0;
+  long steps_ = 0;
+  double v_max_ = 0, a_max_ = 0;
+  V domain_lo_, domain_hi_;
+  Termination fail_reason_ = Termination::time_limit;
+  std::string fail_detail_;
+};
+
+}  // namespace dca::core

@@ -1,0 +1,64 @@
+#include "studies/surface_tension.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/simulation.hpp"
+
+namespace dca::studies {
+
+std::vector<double> paper_alpha1_values() {
+  std::vector<double> v;
+  for (int k = 0; k < 7; ++k) v.push_back(2.0e-5 + k * (5.5e-4 - 2.0e-5) / 6.0);
+  return v;
+}
+
+SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const std::vector<double>& alpha1,
+                                               std::optional<double> target_gamma,
+                                               const CalibrationProgress& progress) {
+  if (alpha1.empty()) throw std::invalid_argument("alpha1: the list is empty");
+  for (double a : alpha1)
+    if (!(a > 0) || !std::isfinite(a)) throw std::invalid_argument("alpha1: values must be finite and > 0 J");
+  if (!base.forces.pair_force) throw std::invalid_argument("the scene has no pair_force to calibrate");
+  if (!base.droplet_probe) throw std::invalid_argument("the scene has no droplet probe (/probes/droplet)");
+  if (target_gamma && !(*target_gamma > 0)) throw std::invalid_argument("target gamma must be > 0 N/m");
+
+  const auto start = std::chrono::steady_clock::now();
+  SurfaceTensionResult res;
+  res.scene = base.name;
+  res.target_gamma = target_gamma;
+  std::vector<double> xs, ys;
+  for (std::size_t k = 0; k < alpha1.size(); ++k) {
+    if (progress.run_started) progress.run_started(k, alpha1.size(), alpha1[k]);
+    core::Scene s = base;
+    s.forces.pair_force->strengths.alpha1 = alpha1[k];
+    core::Simulation<2> sim(s);
+    const core::RunResult r = sim.run(progress.run_progress);
+    SurfaceTensionPoint p;
+    p.alpha1 = alpha1[k];
+    p.termination = core::to_string(r.reason);
+    p.steps = r.steps;
+    p.t = r.t;
+    p.wall_s = r.wall_s;
+    if (!core::is_failure(r.reason) && r.summary.count("gamma")) {
+      p.gamma = r.summary.at("gamma");
+      p.gamma_std = r.summary.at("gamma_std");
+      p.radius = r.summary.at("radius");
+      p.pressure_bulk = r.summary.at("pressure_bulk");
+      p.shape_error = r.summary.at("shape_error");
+      xs.push_back(p.alpha1);
+      ys.push_back(p.gamma);
+    } else {
+      p.gamma = std::numeric_limits<double>::quiet_NaN();
+    }
+    res.points.push_back(p);
+  }
+  if (xs.size() < 2) throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
+  res.fit = calibration::fit_linear(xs, ys);
+  if (target_gamma) res.alpha1_for_target = res.fit.invert(*target_gamma);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+}  // namespace dca::studies

@@ -1,0 +1,47 @@
+// The alpha1 -> gamma calibration (Bao et al., Sec. 3.1, Fig. 3b): the free
+// droplet for a list of alpha1, gamma from Young-Laplace, a linear fit
+// gamma = k alpha1 + b, and the alpha1 that gives a target gamma.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/linear_fit.hpp"
+#include "core/run_result.hpp"
+#include "core/scene.hpp"
+
+namespace dca::studies {
+
+// The paper's range: 7 values from 2.0e-5 to 5.5e-4 J (evenly spaced).
+std::vector<double> paper_alpha1_values();
+
+struct SurfaceTensionPoint {
+  double alpha1 = 0, gamma = 0, gamma_std = 0, radius = 0, pressure_bulk = 0, shape_error = 0;
+  double wall_s = 0, t = 0;
+  long steps = 0;
+  std::string termination;
+};
+
+struct SurfaceTensionResult {
+  std::string scene;
+  std::vector<SurfaceTensionPoint> points;
+  calibration::LinearFit fit;
+  std::optional<double> target_gamma, alpha1_for_target;
+  double wall_s = 0;
+};
+
+// Called before each run (index, total, alpha1) and with the run's progress.
+struct CalibrationProgress {
+  std::function<void(std::size_t, std::size_t, double)> run_started;
+  core::ProgressFn run_progress;
+};
+
+// Throws std::invalid_argument for an empty or non-positive alpha1 list, and
+// std::runtime_error when fewer than two runs give a usable gamma.
+SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const std::vector<double>& alpha1,
+                                               std::optional<double> target_gamma,
+                                               const CalibrationProgress& progress = {});
+
+}  // namespace dca::studies
