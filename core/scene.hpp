@@ -17,14 +17,16 @@
 namespace dca::core {
 
 struct Material {
-  double rho0, sound_speed, chi, eta;
-  static constexpr std::array<ParamSpec<Material>, 4> kParams{{
+  double rho0, sound_speed, chi, eta, p_floor;
+  static constexpr std::array<ParamSpec<Material>, 5> kParams{{
       {"rho0", "kg/m^3", 997.0, 0.0, 1e5, true, false, "reference density", &Material::rho0},
       {"sound_speed", "m/s", 3.0, 0.0, 1e5, true, false, "artificial sound speed c",
        &Material::sound_speed},
       {"chi", "-", 7.0, 1.0, 20.0, false, false, "Tait exponent", &Material::chi},
       {"eta", "Pa s", 0.04, 0.0, 1e3, true, false,
        "bulk viscosity for Ca and Eq. 18 (not a force)", &Material::eta},
+      {"p_floor", "Pa", -1e9, -1e9, 0.0, false, false,
+       "lower bound on the EOS pressure (-1e9 = none; 0 = no tension)", &Material::p_floor},
   }};
 };
 

@@ -17,7 +17,7 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   if (scene.dimension != Dim) throw SceneError("/dimension", "engine built for another dimension");
   h_ = scene.resolution.h();
   kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
-  eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi};
+  eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi, scene.material.p_floor};
   if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
   if (scene.forces.pair_force) {
     law_ = scene.forces.pair_force->law;

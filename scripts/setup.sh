@@ -18,10 +18,15 @@ if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi
 echo "setup: installing ${missing[*]}"
+sudo=""
 if [ "$(id -u)" -ne 0 ]; then
-  echo "setup: need root to install packages (run: sudo $0)" >&2
-  exit 1
+  if command -v sudo >/dev/null 2>&1; then
+    sudo="sudo"
+  else
+    echo "setup: need root to install: ${missing[*]} (run: su -c $0)" >&2
+    exit 1
+  fi
 fi
 export DEBIAN_FRONTEND=noninteractive
-apt-get update -q
-apt-get install -y -q --no-install-recommends "${missing[@]}"
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,1 +1,10 @@
-
+# Catch2 (v2) tests, registered with ctest. Every tests/test_*.cpp joins the one
+# test binary; each TEST_CASE becomes a ctest entry.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+file(GLOB DCA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(dca_tests main.cpp ${DCA_TEST_SOURCES})
+target_include_directories(dca_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dca_tests PRIVATE dca_studies dca_scene_io Catch2::Catch2)
+target_compile_definitions(dca_tests PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(dca_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

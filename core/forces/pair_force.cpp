@@ -37,6 +37,26 @@ double mean_field_virial_per_alpha(const PairLaw& law, double L0) {
       law);
 }
 
+ForceProfile force_profile(const PairLaw& law) {
+  return std::visit(
+      [](const auto& l) {
+        ForceProfile fp;
+        fp.range = l.range();
+        if (fp.range <= 0) return fp;
+        constexpr int n = 20000;
+        fp.f0 = l.f(0.0);
+        double prev = fp.f0;
+        for (int k = 1; k < n; ++k) {
+          const double r = fp.range * k / n, f = l.f(r);
+          if (fp.r_zero == 0 && prev > 0 && f <= 0) fp.r_zero = r;
+          if (f < fp.f_min) fp.f_min = f, fp.r_min = r;
+          prev = f;
+        }
+        return fp;
+      },
+      law);
+}
+
 double mean_field_gamma_per_alpha(const PairLaw& law, double L0) {
   const double n = 1.0 / (L0 * L0);
   return std::visit(

@@ -39,6 +39,13 @@ struct PairStrengths {
 //   virial pressure  P = (n^2 / 4) int 2 pi r^2 f dr,
 //   surface tension  gamma = -(n^2 / 3) int r^3 f dr   (half-plane separation work).
 double mean_field_virial_per_alpha(const PairLaw& law, double L0);
+
+// The shape of a law's force per unit alpha, f(r) (1/m): its core value, where
+// it turns from repulsive to attractive, and its deepest attraction.
+struct ForceProfile {
+  double f0 = 0, r_zero = 0, r_min = 0, f_min = 0, range = 0;
+};
+ForceProfile force_profile(const PairLaw& law);
 double mean_field_gamma_per_alpha(const PairLaw& law, double L0);
 
 }  // namespace dca::core

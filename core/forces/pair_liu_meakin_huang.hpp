@@ -24,7 +24,8 @@ struct LiuMeakinHuang {
   double h2_over_h;
 
   static constexpr std::array<ParamSpec<LiuMeakinHuang>, 4> kParams{{
-      {"S", "-", 2.0e-3, 0.0, 1e6, false, false, "strength", &LiuMeakinHuang::S},
+      {"S", "-", 6.913e-2, 0.0, 1e6, false, false,
+       "strength (mean-field gamma = 0.28 N/m at alpha1 = 5.42e-4 J)", &LiuMeakinHuang::S},
       {"C", "-", 0.0, 0.0, 1e6, false, false,
        "repulsive amplitude; 0 = zero mean-field virial (auto)", &LiuMeakinHuang::C},
       {"h1_over_h", "-", 0.25, 0.0, 10.0, true, false, "repulsive spline width / h",

@@ -1,0 +1,73 @@
+// Liquid behaviour of the free droplet: the acceptance test of the pair-force law
+// (issue "Foundation", item 20). CI-sized: 18-36 particles across at the paper's
+// L0 = 25 um; the full-size numbers are recorded in README (dca calibrate ...).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "calibration/linear_fit.hpp"
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "studies/surface_tension.hpp"
+
+using namespace dca::core;
+
+namespace {
+
+Scene droplet(int nx, int ny, std::vector<std::string> extra = {}) {
+  std::vector<std::string> sets = {"geometry.blocks=[{\"phase\":\"liquid\",\"cells\":[" + std::to_string(nx) + "," +
+                                   std::to_string(ny) + "]}]"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return load_scene(DCA_SOURCE_DIR "/scenes/free_droplet_quick.json", sets);
+}
+
+}  // namespace
+
+TEST_CASE("FreeDroplet: a 2:1 block flows into a circle", "[droplet][physics]") {
+  // A solid-like (frozen) force law keeps the block's corners; MODEL.md saw the
+  // spline laws freeze at shape errors of 0.03-0.06. A liquid must round off.
+  Scene s = droplet(36, 18, {"time.t_max=0.004", "stop.steady.t_min=1"});
+  Simulation<2> sim(s);
+  const double initial = sim.measure_droplet().shape_error;
+  const RunResult r = sim.run();
+  REQUIRE_FALSE(is_failure(r.reason));
+  const DropletMeasurement end = sim.measure_droplet();
+  INFO("initial shape error " << initial << ", after 4 ms " << end.shape_error);
+  CHECK(initial > 0.3);           // a 2:1 rectangle is far from round
+  CHECK(end.shape_error < 0.02);  // the issue's bound for "relaxed to a circle"
+  // Flow, not a jam: the relaxation released kinetic energy on the way.
+  double v_peak = 0;
+  for (const auto& smp : r.samples) v_peak = std::max(v_peak, smp.get("v_rms"));
+  CHECK(v_peak > 0.05);  // m/s; the capillary speed sqrt(gamma / (rho R)) is ~0.8 m/s
+  CHECK(end.gamma > 0);
+}
+
+TEST_CASE("FreeDroplet: gamma agrees between two droplet sizes within 10%", "[droplet][physics]") {
+  // Young-Laplace gamma = P_bulk R must be a material property, not a size effect.
+  const RunResult small = Simulation<2>(droplet(24, 24)).run();
+  const RunResult large = Simulation<2>(droplet(36, 36)).run();
+  REQUIRE(small.reason == Termination::steady);
+  REQUIRE(large.reason == Termination::steady);
+  const double g1 = small.summary.at("gamma"), g2 = large.summary.at("gamma");
+  INFO("gamma 24x24 = " << g1 << " N/m (R = " << small.summary.at("radius") << " m), 36x36 = " << g2
+                        << " N/m (R = " << large.summary.at("radius") << " m)");
+  CHECK(std::abs(g1 - g2) / (0.5 * (g1 + g2)) < 0.10);
+  CHECK(small.summary.at("shape_error") < 0.02);
+  CHECK(large.summary.at("shape_error") < 0.02);
+}
+
+TEST_CASE("FreeDroplet: gamma is linear in alpha1 over the paper's range", "[droplet][physics]") {
+  // Bao et al. Fig. 3b: gamma linear in alpha1 from 2e-5 to 5.5e-4 J; the issue
+  // asks R^2 >= 0.99. Four of the seven values keep this CI-sized.
+  const Scene base = droplet(24, 24);
+  const std::vector<double> alpha1 = {2.0e-5, 2.0e-4, 3.7e-4, 5.5e-4};
+  const auto res = dca::studies::calibrate_surface_tension(base, alpha1, std::nullopt);
+  for (const auto& p : res.points) {
+    INFO("alpha1 " << p.alpha1 << " gamma " << p.gamma << " " << p.termination);
+    CHECK(p.termination == "steady");
+  }
+  INFO("slope " << res.fit.slope << " intercept " << res.fit.intercept << " R^2 " << res.fit.r2);
+  CHECK(res.fit.r2 >= 0.99);
+  CHECK(res.fit.slope > 0);
+}
