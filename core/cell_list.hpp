@@ -26,7 +26,9 @@ class CellList {
   // grid (a particle escaped); callers check the domain before.
   void build(Particles<Dim>& p, double radius) {
     radius_ = radius;
-    inv_cell_ = 1.0 / radius;
+    // Cells a hair wider than the radius: floor() of a rounded coordinate can
+    // then never put two points closer than the radius two cells apart.
+    inv_cell_ = 1.0 / (radius * (1.0 + 1e-9));
     const std::size_t n = p.size();
     V lo = V::Constant(0.0), hi = V::Constant(0.0);
     if (n > 0) {

@@ -10,7 +10,8 @@ namespace dca::core {
 //   W(r, h) = sigma_d exp(-r^2/h^2),  sigma_1 = 1/(h sqrt(pi)), sigma_2 = 1/(pi h^2),
 //   sigma_3 = 1/(pi^{3/2} h^3),
 // truncated at r_c = cutoff_over_h * h (default 3h, as PySPH). The truncation is not
-// renormalised: the mass deficit is exp(-q_c^2)(1 + q_c^2) in 2D (about 1.2e-3 at 3h).
+// renormalised: in 2D the mass deficit is exp(-q_c^2) (1.2e-4 at 3h) and the
+// gradient-moment deficit exp(-q_c^2)(1 + q_c^2) (1.2e-3 at 3h).
 template <int Dim>
 struct GaussianKernel {
   double h;

@@ -131,12 +131,19 @@ struct VtkSpec {
   }};
 };
 
+// How density is obtained. summation: Eq. 8, rho_i = sum_j m_j W_ij (the paper's
+// choice; free-surface particles see a kernel deficit, so they read a low
+// density and, through the EOS, a tension). continuity: d rho_i / dt =
+// sum_j m_j v_ij . grad_i W_ij (Monaghan 1992), which has no free-surface deficit.
+enum class DensityMethod { summation, continuity };
+
 struct Scene {
   std::string name = "scene";
   int dimension = 2;
   Material material = with_defaults<Material>();
   Resolution resolution = with_defaults<Resolution>();
   KernelSpec kernel = with_defaults<KernelSpec>();
+  DensityMethod density = DensityMethod::summation;
   Forces forces;
   std::vector<Block> blocks;
   TimeSpec time = with_defaults<TimeSpec>();

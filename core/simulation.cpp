@@ -38,6 +38,8 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   }
   search_radius_ = std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
   build_particles();
+  if (scene.density == DensityMethod::continuity)
+    for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
 
   // The domain: the initial bounding box grown by domain_margin extents on each
   // side. A particle outside it has escaped (a blow-up, or a free flight).
@@ -84,9 +86,23 @@ void Simulation<Dim>::build_particles() {
 template <int Dim>
 void Simulation<Dim>::refresh() {
   cells_.build(p_, search_radius_);
-  compute_density();
+  if (scene_.density == DensityMethod::summation) compute_density();
   compute_pressure();
   compute_accelerations();
+  // The time-step limits need the speeds and accelerations of this state, also
+  // before the first step (the fixed-dt check) and after edits by a caller.
+  update_maxima();
+}
+
+template <int Dim>
+void Simulation<Dim>::update_maxima() {
+  double vmax2 = 0, amax2 = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    vmax2 = std::max(vmax2, p_.v[i].squaredNorm());
+    amax2 = std::max(amax2, p_.a[i].squaredNorm());
+  }
+  v_max_ = std::sqrt(vmax2);
+  a_max_ = std::sqrt(amax2);
 }
 
 template <int Dim>
@@ -105,6 +121,27 @@ void Simulation<Dim>::compute_density() {
     });
     p_.rho[i] = rho;
   }
+}
+
+template <int Dim>
+void Simulation<Dim>::advance_density(double dt) {
+  const double rc2 = kernel_.support() * kernel_.support();
+  const long n = static_cast<long>(p_.size());
+  drho_.resize(p_.size());
+#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+  for (long i = 0; i < n; ++i) {
+    const V xi = p_.x[i], vi = p_.v[i];
+    double rate = 0;
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        const V dx = xi - p_.x[j];
+        const double r2 = dx.squaredNorm();
+        if (r2 < rc2 && r2 > 0.0) rate += p_.m[j] * kernel_.dwdr_over_r(r2) * (vi - p_.v[j]).dot(dx);
+      }
+    });
+    drho_[i] = rate;
+  }
+  for (long i = 0; i < n; ++i) p_.rho[i] += dt * drho_[i];
 }
 
 template <int Dim>
@@ -252,6 +289,10 @@ bool Simulation<Dim>::step() {
   }
   // Positions must be finite and inside before the grid is built on them.
   if (!check_state(fail_reason_, fail_detail_)) return false;
+  if (scene_.density == DensityMethod::continuity) {
+    cells_.build(p_, search_radius_);
+    advance_density(dt_);  // x^{n+1} with v^{n+1/2}
+  }
   refresh();
   for (long i = 0; i < n; ++i)
     if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];

@@ -57,11 +57,13 @@ class Simulation {
   void build_particles();
   void compute_density();
   void compute_pressure();
+  void advance_density(double dt);
   void compute_accelerations();
   template <bool Pressure, class Law, class Viscosity>
   void accelerations_loop(const Law& law, const Viscosity& visc);
   void compute_virial_pressure();
   bool check_state(Termination& why, std::string& detail);
+  void update_maxima();
 
   Scene scene_;
   Particles<Dim> p_;
@@ -72,6 +74,7 @@ class Simulation {
   PairStrengths alpha_;
   Visc visc_;
   V gravity_ = V::Zero();
+  std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;
   double t_ = 0, dt_ = 0;
   long steps_ = 0;

@@ -13,22 +13,25 @@ void apply_override(nlohmann::json& j, const std::string& assignment) {
   nlohmann::json value;
   try {
     value = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
-    value = text;
+  } catch (const nlohmann::json::exception&) {
+    value = text;  // not JSON (or a number beyond double range): validation names it
   }
   nlohmann::json* node = &j;
   std::stringstream ss(key);
   std::string part, path;
   std::vector<std::string> parts;
   while (std::getline(ss, part, '.')) parts.push_back(part);
+  if (key.back() == '.') parts.emplace_back();
   for (std::size_t k = 0; k < parts.size(); ++k) {
     if (parts[k].empty()) throw SceneError("", "override key '" + key + "' has an empty part");
     path += "/" + parts[k];
     if (!node->is_object()) throw SceneError(path, "override descends into a non-object");
-    if (k + 1 == parts.size())
+    if (k + 1 == parts.size()) {
       (*node)[parts[k]] = value;
-    else
+    } else {
+      if (!node->contains(parts[k])) (*node)[parts[k]] = nlohmann::json::object();
       node = &(*node)[parts[k]];
+    }
   }
 }
 

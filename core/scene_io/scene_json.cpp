@@ -152,7 +152,7 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
 }  // namespace
 
 Scene parse_scene(const json& j) {
-  check_keys(j, "", {"name", "description", "dimension", "material", "resolution", "kernel", "forces",
+  check_keys(j, "", {"name", "description", "dimension", "material", "resolution", "kernel", "density", "forces",
                      "geometry", "time", "probes", "stop", "output", "threads"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
@@ -175,6 +175,12 @@ Scene parse_scene(const json& j) {
     if (j["kernel"].contains("type")) s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
     if (s.kernel.type != "gaussian")
       throw SceneError("/kernel/type", "unknown kernel '" + s.kernel.type + "'; known: gaussian");
+  }
+  if (j.contains("density")) {
+    const std::string d = string_at(j["density"], "/density");
+    if (d == "summation") s.density = DensityMethod::summation;
+    else if (d == "continuity") s.density = DensityMethod::continuity;
+    else throw SceneError("/density", "unknown density method '" + d + "'; known: summation, continuity");
   }
   if (!j.contains("forces")) throw SceneError("/forces", "required: the forces the scene uses, by name");
   {
@@ -256,7 +262,7 @@ json read_json_file(const std::string& path) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw SceneError("", "'" + path + "' is empty");
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw SceneError("", "'" + path + "' is not valid JSON: " + e.what());
   }
 }
@@ -277,6 +283,7 @@ json scene_to_json(const Scene& s) {
   j["resolution"] = params_to_json(s.resolution);
   j["kernel"] = params_to_json(s.kernel);
   j["kernel"]["type"] = s.kernel.type;
+  j["density"] = s.density == DensityMethod::summation ? "summation" : "continuity";
   json f = json::object();
   if (s.forces.pressure) f["pressure"] = json::object();
   if (s.forces.artificial_viscosity) f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
