@@ -48,3 +48,17 @@ LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y)
 }
 
 }  // namespace dca::calibration
+
+namespace dca::calibration {
+
+std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y, double target) {
+  if (x.size() != y.size() || x.size() < 2) return std::nullopt;
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (!(x[k] > x[k - 1]) || !(y[k] > y[k - 1])) return std::nullopt;
+  if (target < y.front() || target > y.back()) return std::nullopt;
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (target <= y[k]) return x[k - 1] + (target - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]);
+  return x.back();
+}
+
+}  // namespace dca::calibration

@@ -21,3 +21,13 @@ struct LinearFit {
 LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace dca::calibration
+
+namespace dca::calibration {
+
+// x at which the piecewise-linear curve through (x, y) reaches `target`, for a
+// strictly increasing y sorted by x; empty when target lies outside [y0, yn] or
+// y is not strictly increasing. Used where a straight line is a poor model of a
+// measured calibration curve but the curve is monotone.
+std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y, double target);
+
+}  // namespace dca::calibration

@@ -102,6 +102,8 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
   if (target) {
     j["target_gamma"] = *target;
     j["alpha1_for_target"] = res.alpha1_for_target ? json(*res.alpha1_for_target) : json(nullptr);
+    j["alpha1_for_target_interp"] =
+        res.alpha1_for_target_interp ? json(*res.alpha1_for_target_interp) : json(nullptr);
   }
   if (!out.empty()) {
     std::ofstream f(out);
@@ -129,9 +131,15 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
               res.fit.slope, res.fit.slope_stderr, res.fit.intercept, res.fit.intercept_stderr, res.fit.r2);
   if (target) {
     if (res.alpha1_for_target)
-      std::printf("alpha1 for gamma = %.4g N/m: %.5g J\n", *target, *res.alpha1_for_target);
+      std::printf("alpha1 for gamma = %.4g N/m: %.5g J (linear fit)\n", *target, *res.alpha1_for_target);
     else
       std::printf("alpha1 for gamma = %.4g N/m: none (flat fit)\n", *target);
+    if (res.alpha1_for_target_interp)
+      std::printf("alpha1 for gamma = %.4g N/m: %.5g J (between measured points)\n", *target,
+                  *res.alpha1_for_target_interp);
+    else
+      std::printf("alpha1 for gamma = %.4g N/m: target outside the measured gammas (or not monotone); "
+                  "only the linear extrapolation above\n", *target);
   }
   std::printf("total wall time %.1f s\n", res.wall_s);
   return 0;
@@ -182,6 +190,43 @@ int cmd_force_profile(const std::string& path, const std::vector<std::string>& s
   return 0;
 }
 
+template <class T>
+void print_params(const char* section, json& out, bool table) {
+  for (const auto& spec : T::kParams) {
+    if (table)
+      std::printf("  %-40s %-8s %-12g %-22s %s\n", (std::string(section) + "." + std::string(spec.name)).c_str(),
+                std::string(spec.unit).c_str(), spec.def, spec.range_text().c_str(),
+                std::string(spec.description).c_str());
+    out.push_back({{"key", std::string(section) + "." + std::string(spec.name)}, {"unit", spec.unit},
+                   {"default", spec.def}, {"range", spec.range_text()}, {"description", spec.description}});
+  }
+}
+
+// Every scene parameter from the models' own declarations: the same tables
+// drive parsing and validation, so this list cannot drift from what is accepted.
+int cmd_params(const Common& c) {
+  using namespace dca::core;
+  json out = json::array();
+  const bool t = !c.json_out;
+  if (t)
+    std::printf("  %-40s %-8s %-12s %-22s %s\n", "key", "unit", "default", "allowed", "description");
+  print_params<Material>("material", out, t);
+  print_params<Resolution>("resolution", out, t);
+  print_params<KernelSpec>("kernel", out, t);
+  print_params<MonaghanViscosity>("forces.artificial_viscosity", out, t);
+  print_params<PairStrengthParams>("forces.pair_force", out, t);
+  print_params<TartakovskyPanchenko>("forces.pair_force[law=tartakovsky_panchenko]", out, t);
+  print_params<PaperPotential>("forces.pair_force[law=paper_potential]", out, t);
+  print_params<LiuMeakinHuang>("forces.pair_force[law=liu_meakin_huang]", out, t);
+  print_params<Gravity>("forces.gravity", out, t);
+  print_params<TimeSpec>("time", out, t);
+  print_params<DropletProbeSpec>("probes.droplet", out, t);
+  print_params<SteadySpec>("stop.steady", out, t);
+  print_params<VtkSpec>("output.vtk", out, t);
+  if (c.json_out) std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -228,6 +273,9 @@ int main(int argc, char** argv) {
   fpc->add_option("--set", sets, "override a scene value: key.path=value (repeatable)");
   add_common(fpc);
 
+  auto* prm = app.add_subcommand("params", "list every scene parameter: unit, default, allowed range");
+  add_common(prm);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -236,6 +284,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return cmd_run(scene_path, sets, samples_csv, c);
     if (*fpc) return cmd_force_profile(fp_scene, sets, c);
+    if (*prm) return cmd_params(c);
     if (*st) {
       if (st_scene.empty())
         st_scene = std::string(DCA_SOURCE_DIR) + (quick ? "/scenes/free_droplet_quick.json" : "/scenes/free_droplet.json");

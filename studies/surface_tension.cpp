@@ -1,5 +1,6 @@
 #include "studies/surface_tension.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -56,7 +57,15 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const st
   }
   if (xs.size() < 2) throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
   res.fit = calibration::fit_linear(xs, ys);
-  if (target_gamma) res.alpha1_for_target = res.fit.invert(*target_gamma);
+  if (target_gamma) {
+    res.alpha1_for_target = res.fit.invert(*target_gamma);
+    std::vector<std::size_t> idx(xs.size());
+    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+    std::vector<double> sx, sy;
+    for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
+    res.alpha1_for_target_interp = calibration::monotone_inverse(sx, sy, *target_gamma);
+  }
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -28,7 +28,9 @@ struct SurfaceTensionResult {
   std::string scene;
   std::vector<SurfaceTensionPoint> points;
   calibration::LinearFit fit;
-  std::optional<double> target_gamma, alpha1_for_target;
+  std::optional<double> target_gamma;
+  std::optional<double> alpha1_for_target;          // from the linear fit
+  std::optional<double> alpha1_for_target_interp;   // between measured points (monotone), if bracketed
   double wall_s = 0;
 };
 

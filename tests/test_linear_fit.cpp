@@ -97,3 +97,13 @@ TEST_CASE("fit_linear: bad inputs throw invalid_argument", "[calibration]") {
   CHECK_THROWS_AS(fit_linear({1.0, 2.0, 3.0}, {1.0, inf, 3.0}), std::invalid_argument);
   CHECK_THROWS_AS(fit_linear({2.0, 2.0, 2.0}, {1.0, 2.0, 3.0}), std::invalid_argument);  // all x equal
 }
+
+TEST_CASE("monotone_inverse: interpolates inside the measured range only", "[fit]") {
+  const std::vector<double> x = {1, 2, 4}, y = {10, 20, 25};
+  REQUIRE(dca::calibration::monotone_inverse(x, y, 15));
+  CHECK(*dca::calibration::monotone_inverse(x, y, 15) == Approx(1.5).epsilon(1e-14));
+  CHECK(*dca::calibration::monotone_inverse(x, y, 22.5) == Approx(3.0).epsilon(1e-14));
+  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 9));   // below the range
+  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 26));  // above the range
+  CHECK_FALSE(dca::calibration::monotone_inverse({1, 2, 3}, {1, 3, 2}, 2.5));  // not monotone
+}
