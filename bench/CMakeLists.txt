@@ -3,5 +3,4 @@
 add_executable(dca_bench_engine bench_engine.cpp)
 target_link_libraries(dca_bench_engine PRIVATE dca_core dca_scene_io benchmark::benchmark)
 # The scene files are read from the source tree, so the binary runs from any directory.
-target_compile_definitions(dca_bench_engine PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                    DCA_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(dca_bench_engine PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,8 @@
 //       lattice (spacing L0 = 2.5e-5 m, radius 9 L0 = the droplet's search radius).
 #include <benchmark/benchmark.h>
 
+#include "core/version.hpp"
+
 #include <cstring>
 #include <exception>
 #include <map>
@@ -132,9 +134,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   // Recorded in the JSON "context" so results can be traced to the code.
-  benchmark::AddCustomContext("dca_git_hash", DCA_GIT_HASH);
-  benchmark::AddCustomContext("dca_version", DCA_VERSION);
-  benchmark::AddCustomContext("dca_build_type", DCA_BUILD_TYPE);
+  benchmark::AddCustomContext("dca_git_hash", dca::core::git_hash());
+  benchmark::AddCustomContext("dca_version", dca::core::version());
+  benchmark::AddCustomContext("dca_build_type", dca::core::build_type());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

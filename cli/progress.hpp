@@ -12,9 +12,15 @@ namespace dca::cli {
 class ProgressPrinter {
  public:
   explicit ProgressPrinter(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr))) {}
-  void set_prefix(std::string p) { prefix_ = std::move(p); }
-  void operator()(const core::Progress& p) const {
+  void set_prefix(std::string p) {
+    prefix_ = std::move(p);
+    last_line_ = -1e9;
+  }
+  void operator()(const core::Progress& p) {
     if (!enabled_) return;
+    // A log file (not a terminal) gets a line every 10 s instead of a live line.
+    if (!tty_ && p.wall_s - last_line_ < 10.0 && p.t < p.t_max) return;
+    last_line_ = p.wall_s;
     const double frac = p.t_max > 0 ? p.t / p.t_max : 0;
     // ETA to the time limit: an upper bound, a steady stop comes earlier.
     const double eta = frac > 0 ? p.wall_s * (1 - frac) / frac : 0;
@@ -29,6 +35,7 @@ class ProgressPrinter {
 
  private:
   bool enabled_, tty_;
+  double last_line_ = -1e9;
   std::string prefix_;
 };
 

@@ -1,13 +1,14 @@
 # core: the SPH engine. Links Eigen and OpenMP only, so it can be embedded anywhere.
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(dca_core
   forces/pair_force.cpp
   probes/droplet_probe.cpp
   simulation.cpp
   run.cpp
-  vtk_writer.cpp)
+  vtk_writer.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(dca_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dca_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_definitions(dca_core PUBLIC DCA_GIT_HASH="${DCA_GIT_HASH}" DCA_VERSION="${PROJECT_VERSION}")
 
 # scene_io: scene JSON <-> typed Scene, with validation by JSON path.
 add_library(dca_scene_io scene_io/scene_json.cpp scene_io/overrides.cpp)
