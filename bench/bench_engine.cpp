@@ -91,8 +91,8 @@ void BM_NeighbourBuild(benchmark::State& state) {
   dca::core::Particles<2> p;
   for (int j = 0; j < side; ++j)
     for (int i = 0; i < side; ++i)
-      p.add(dca::core::Vec<2>((i + 0.5) * kL0, (j + 0.5) * kL0), dca::core::Vec<2>::Zero(),
-            1.0, dca::core::Phase::liquid);
+      p.add(dca::core::Vec<2>((i + 0.5) * kL0, (j + 0.5) * kL0), dca::core::Vec<2>::Zero(), 1.0,
+            dca::core::Phase::liquid);
   dca::core::CellList<2> cells;
   // The first build sorts the row-major lattice by cell; the timed builds then
   // see already-sorted particles, as in a running simulation.

@@ -16,7 +16,8 @@ LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y)
   const double n = static_cast<double>(x.size());
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) throw std::invalid_argument("fit_linear: non-finite value");
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
+      throw std::invalid_argument("fit_linear: non-finite value");
     mx += x[i];
     my += y[i];
   }
@@ -51,13 +52,15 @@ LinearFit fit_linear(const std::vector<double>& x, const std::vector<double>& y)
 
 namespace dca::calibration {
 
-std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y, double target) {
+std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y,
+                                       double target) {
   if (x.size() != y.size() || x.size() < 2) return std::nullopt;
   for (std::size_t k = 1; k < x.size(); ++k)
     if (!(x[k] > x[k - 1]) || !(y[k] > y[k - 1])) return std::nullopt;
   if (target < y.front() || target > y.back()) return std::nullopt;
   for (std::size_t k = 1; k < x.size(); ++k)
-    if (target <= y[k]) return x[k - 1] + (target - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]);
+    if (target <= y[k])
+      return x[k - 1] + (target - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]);
   return x.back();
 }
 

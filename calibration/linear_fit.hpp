@@ -28,6 +28,7 @@ namespace dca::calibration {
 // strictly increasing y sorted by x; empty when target lies outside [y0, yn] or
 // y is not strictly increasing. Used where a straight line is a poor model of a
 // measured calibration curve but the curve is monotone.
-std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y, double target);
+std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y,
+                                       double target);
 
 }  // namespace dca::calibration

@@ -1,9 +1,9 @@
 // Progress lines on stderr for long work: steps, simulated time, rate, ETA.
 #pragma once
 
+#include <unistd.h>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 #include "core/run_result.hpp"
 
@@ -24,9 +24,10 @@ class ProgressPrinter {
     const double frac = p.t_max > 0 ? p.t / p.t_max : 0;
     // ETA to the time limit: an upper bound, a steady stop comes earlier.
     const double eta = frac > 0 ? p.wall_s * (1 - frac) / frac : 0;
-    std::fprintf(stderr, "%s%sstep %ld  t = %.3f ms (%.0f%% of t_max)  %.0f steps/s  ETA <= %.0f s%s",
-                 tty_ ? "\r" : "", prefix_.c_str(), p.steps, p.t * 1e3, 100 * frac, p.steps_per_s, eta,
-                 tty_ ? "   " : "\n");
+    std::fprintf(stderr,
+                 "%s%sstep %ld  t = %.3f ms (%.0f%% of t_max)  %.0f steps/s  ETA <= %.0f s%s",
+                 tty_ ? "\r" : "", prefix_.c_str(), p.steps, p.t * 1e3, 100 * frac, p.steps_per_s,
+                 eta, tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
   void done() const {

@@ -13,14 +13,14 @@ template <int Dim>
 struct Particles {
   using V = Vec<Dim>;
 
-  std::vector<V> x;            // position (m)
-  std::vector<V> v;            // velocity (m/s)
-  std::vector<V> a;            // acceleration (m/s^2), force scratch
-  std::vector<double> m;       // mass (kg per unit depth in 2D)
-  std::vector<double> rho;     // summation density (kg/m^Dim)
-  std::vector<double> p;       // EOS pressure (Pa)
-  std::vector<double> p_vir;   // pair-force virial pressure (Pa), filled by probes on demand
-  std::vector<Phase> phase;    // liquid or solid
+  std::vector<V> x;               // position (m)
+  std::vector<V> v;               // velocity (m/s)
+  std::vector<V> a;               // acceleration (m/s^2), force scratch
+  std::vector<double> m;          // mass (kg per unit depth in 2D)
+  std::vector<double> rho;        // summation density (kg/m^Dim)
+  std::vector<double> p;          // EOS pressure (Pa)
+  std::vector<double> p_vir;      // pair-force virial pressure (Pa), filled by probes on demand
+  std::vector<Phase> phase;       // liquid or solid
   std::vector<std::uint32_t> id;  // original index, stable across sorts
 
   std::size_t size() const { return x.size(); }

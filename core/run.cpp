@@ -21,7 +21,8 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.neighbours_mean = neighbours_mean();
   const SteadySpec steady_spec = scene_.steady.value_or(with_defaults<SteadySpec>());
   SteadySignal signal(steady_spec);
-  const long probe_every = scene_.droplet_probe ? static_cast<long>(scene_.droplet_probe->every) : 0;
+  const long probe_every =
+      scene_.droplet_probe ? static_cast<long>(scene_.droplet_probe->every) : 0;
 
   std::vector<std::pair<std::string, double>> frames;
   double next_frame = 0;
@@ -32,16 +33,24 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     std::snprintf(name, sizeof name, "%s_%06zu.vtk", scene_.name.c_str(), frames.size());
     write_vtk((std::filesystem::path(scene_.vtk.dir) / name).string());
     frames.emplace_back(name, t_);
-    write_vtk_series((std::filesystem::path(scene_.vtk.dir) / (scene_.name + ".vtk.series")).string(), frames);
+    write_vtk_series(
+        (std::filesystem::path(scene_.vtk.dir) / (scene_.name + ".vtk.series")).string(), frames);
     next_frame += scene_.vtk.every;
   };
   auto probe = [&] {
     const DropletMeasurement d = measure_droplet();
-    Sample s{t_, steps_, {{"gamma", d.gamma}, {"radius", d.radius}, {"pressure_bulk", d.pressure_bulk},
-                          {"pressure_eos_bulk", d.pressure_eos_bulk},
-                          {"pressure_virial_bulk", d.pressure_virial_bulk}, {"rho_bulk", d.rho_bulk},
-                          {"shape_error", d.shape_error}, {"kinetic_energy", d.kinetic_energy},
-                          {"v_rms", d.v_rms}, {"dt", dt_}}};
+    Sample s{t_,
+             steps_,
+             {{"gamma", d.gamma},
+              {"radius", d.radius},
+              {"pressure_bulk", d.pressure_bulk},
+              {"pressure_eos_bulk", d.pressure_eos_bulk},
+              {"pressure_virial_bulk", d.pressure_virial_bulk},
+              {"rho_bulk", d.rho_bulk},
+              {"shape_error", d.shape_error},
+              {"kinetic_energy", d.kinetic_energy},
+              {"v_rms", d.v_rms},
+              {"dt", dt_}}};
     res.samples.push_back(std::move(s));
     signal.add(t_, d.gamma, d.shape_error);
   };
@@ -83,7 +92,8 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.steps = steps_;
   res.t = t_;
   res.wall_s = wall();
-  if (progress) progress({steps_, t_, scene_.time.t_max, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
+  if (progress)
+    progress({steps_, t_, scene_.time.t_max, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
 
   if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
     // Reported values are means over the last window (the signal oscillates);

@@ -15,11 +15,16 @@ enum class Termination { time_limit, steady, step_limit, unstable_nan, escaped_d
 
 inline const char* to_string(Termination t) {
   switch (t) {
-    case Termination::time_limit: return "time_limit";
-    case Termination::steady: return "steady";
-    case Termination::step_limit: return "step_limit";
-    case Termination::unstable_nan: return "unstable_nan";
-    case Termination::escaped_domain: return "escaped_domain";
+    case Termination::time_limit:
+      return "time_limit";
+    case Termination::steady:
+      return "steady";
+    case Termination::step_limit:
+      return "step_limit";
+    case Termination::unstable_nan:
+      return "unstable_nan";
+    case Termination::escaped_domain:
+      return "escaped_domain";
   }
   return "unknown";
 }

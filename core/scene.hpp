@@ -23,8 +23,8 @@ struct Material {
       {"sound_speed", "m/s", 3.0, 0.0, 1e5, true, false, "artificial sound speed c",
        &Material::sound_speed},
       {"chi", "-", 7.0, 1.0, 20.0, false, false, "Tait exponent", &Material::chi},
-      {"eta", "Pa s", 0.04, 0.0, 1e3, true, false,
-       "bulk viscosity for Ca and Eq. 18 (not a force)", &Material::eta},
+      {"eta", "Pa s", 0.04, 0.0, 1e3, true, false, "bulk viscosity for Ca and Eq. 18 (not a force)",
+       &Material::eta},
       {"p_floor", "Pa", -1e9, -1e9, 0.0, false, false,
        "lower bound on the EOS pressure (-1e9 = none; 0 = no tension)", &Material::p_floor},
   }};

@@ -17,7 +17,8 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   if (scene.dimension != Dim) throw SceneError("/dimension", "engine built for another dimension");
   h_ = scene.resolution.h();
   kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
-  eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi, scene.material.p_floor};
+  eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi,
+                 scene.material.p_floor};
   if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
   if (scene.forces.pair_force) {
     law_ = scene.forces.pair_force->law;
@@ -36,7 +37,8 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
     const double gv[3] = {g.gx, g.gy, g.gz};
     for (int d = 0; d < Dim; ++d) gravity_[d] = gv[d];
   }
-  search_radius_ = std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
+  search_radius_ =
+      std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
   build_particles();
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
@@ -45,7 +47,8 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   // side. A particle outside it has escaped (a blow-up, or a free flight).
   domain_lo_ = p_.x[0];
   domain_hi_ = p_.x[0];
-  for (const auto& x : p_.x) domain_lo_ = domain_lo_.cwiseMin(x), domain_hi_ = domain_hi_.cwiseMax(x);
+  for (const auto& x : p_.x)
+    domain_lo_ = domain_lo_.cwiseMin(x), domain_hi_ = domain_hi_.cwiseMax(x);
   const V extent = (domain_hi_ - domain_lo_).cwiseMax(V::Constant(search_radius_));
   domain_lo_ -= scene.domain_margin * extent;
   domain_hi_ += scene.domain_margin * extent;
@@ -109,7 +112,8 @@ template <int Dim>
 void Simulation<Dim>::compute_density() {
   const double rc2 = kernel_.support() * kernel_.support();
   const long n = static_cast<long>(p_.size());
-#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) \
+    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i];
     double rho = 0;
@@ -128,7 +132,8 @@ void Simulation<Dim>::advance_density(double dt) {
   const double rc2 = kernel_.support() * kernel_.support();
   const long n = static_cast<long>(p_.size());
   drho_.resize(p_.size());
-#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) \
+    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i], vi = p_.v[i];
     double rate = 0;
@@ -136,7 +141,8 @@ void Simulation<Dim>::advance_density(double dt) {
       for (std::uint32_t j = b; j < e; ++j) {
         const V dx = xi - p_.x[j];
         const double r2 = dx.squaredNorm();
-        if (r2 < rc2 && r2 > 0.0) rate += p_.m[j] * kernel_.dwdr_over_r(r2) * (vi - p_.v[j]).dot(dx);
+        if (r2 < rc2 && r2 > 0.0)
+          rate += p_.m[j] * kernel_.dwdr_over_r(r2) * (vi - p_.v[j]).dot(dx);
       }
     });
     drho_[i] = rate;
@@ -157,7 +163,8 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) 
   if constexpr (Law::enabled) rf2 = law.range() * law.range();
   const double c = eos_.c, h = h_;
   const long n = static_cast<long>(p_.size());
-#pragma omp parallel for schedule(dynamic, 256) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(dynamic, 256) \
+    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
   for (long i = 0; i < n; ++i) {
     if (p_.phase[i] != Phase::liquid) {
       p_.a[i] = V::Zero();
@@ -214,7 +221,8 @@ void Simulation<Dim>::compute_virial_pressure() {
           for (long i = 0; i < n; ++i) p_.p_vir[i] = 0;
         } else {
           const double rf2 = law.range() * law.range();
-#pragma omp parallel for schedule(static) num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) \
+    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
           for (long i = 0; i < n; ++i) {
             const V xi = p_.x[i];
             double w = 0;
@@ -313,7 +321,8 @@ double Simulation<Dim>::neighbours_mean() {
 template <int Dim>
 DropletMeasurement Simulation<Dim>::measure_droplet() {
   compute_virial_pressure();
-  const double margin = scene_.droplet_probe ? scene_.droplet_probe->bulk_margin_over_h * h_ : 3 * h_;
+  const double margin =
+      scene_.droplet_probe ? scene_.droplet_probe->bulk_margin_over_h * h_ : 3 * h_;
   return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
 }
 

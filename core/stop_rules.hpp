@@ -22,7 +22,8 @@ class SteadySignal {
     if (hist_.empty()) return false;
     const double t = hist_.back().t;
     if (t < spec_.t_min || t < 2 * spec_.window) return false;
-    const Stats last = stats(t - spec_.window, t), prev = stats(t - 2 * spec_.window, t - spec_.window);
+    const Stats last = stats(t - spec_.window, t),
+                prev = stats(t - 2 * spec_.window, t - spec_.window);
     if (last.n < 3 || prev.n < 3) return false;
     return std::abs(last.mean - prev.mean) <= spec_.rel_tol * std::abs(last.mean) &&
            last.std <= spec_.rel_std * std::abs(last.mean) &&

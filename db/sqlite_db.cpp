@@ -5,7 +5,8 @@
 namespace dca::db {
 
 Database::Database(const std::string& path) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -24,7 +25,9 @@ Database::Database(const std::string& path) : path_(path) {
   }
 }
 
-Database::~Database() { sqlite3_close(db_); }
+Database::~Database() {
+  sqlite3_close(db_);
+}
 
 void Database::exec(const std::string& sql) {
   char* err = nullptr;
@@ -39,7 +42,8 @@ namespace {
 std::string single_text(sqlite3* db, const char* sql) {
   sqlite3_stmt* st = nullptr;
   std::string out;
-  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
+  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK &&
+      sqlite3_step(st) == SQLITE_ROW) {
     const unsigned char* t = sqlite3_column_text(st, 0);
     out = t ? reinterpret_cast<const char*>(t) : "";
   }
@@ -48,7 +52,11 @@ std::string single_text(sqlite3* db, const char* sql) {
 }
 }  // namespace
 
-int Database::user_version() { return std::stoi(single_text(db_, "PRAGMA user_version;")); }
-std::string Database::journal_mode() { return single_text(db_, "PRAGMA journal_mode;"); }
+int Database::user_version() {
+  return std::stoi(single_text(db_, "PRAGMA user_version;"));
+}
+std::string Database::journal_mode() {
+  return single_text(db_, "PRAGMA journal_mode;");
+}
 
 }  // namespace dca::db

@@ -15,15 +15,20 @@ std::vector<double> paper_alpha1_values() {
   return v;
 }
 
-SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const std::vector<double>& alpha1,
+SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
+                                               const std::vector<double>& alpha1,
                                                std::optional<double> target_gamma,
                                                const CalibrationProgress& progress) {
   if (alpha1.empty()) throw std::invalid_argument("alpha1: the list is empty");
   for (double a : alpha1)
-    if (!(a > 0) || !std::isfinite(a)) throw std::invalid_argument("alpha1: values must be finite and > 0 J");
-  if (!base.forces.pair_force) throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.droplet_probe) throw std::invalid_argument("the scene has no droplet probe (/probes/droplet)");
-  if (target_gamma && !(*target_gamma > 0)) throw std::invalid_argument("target gamma must be > 0 N/m");
+    if (!(a > 0) || !std::isfinite(a))
+      throw std::invalid_argument("alpha1: values must be finite and > 0 J");
+  if (!base.forces.pair_force)
+    throw std::invalid_argument("the scene has no pair_force to calibrate");
+  if (!base.droplet_probe)
+    throw std::invalid_argument("the scene has no droplet probe (/probes/droplet)");
+  if (target_gamma && !(*target_gamma > 0))
+    throw std::invalid_argument("target gamma must be > 0 N/m");
 
   const auto start = std::chrono::steady_clock::now();
   SurfaceTensionResult res;
@@ -55,7 +60,8 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const st
     }
     res.points.push_back(p);
   }
-  if (xs.size() < 2) throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
+  if (xs.size() < 2)
+    throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
   res.fit = calibration::fit_linear(xs, ys);
   if (target_gamma) {
     res.alpha1_for_target = res.fit.invert(*target_gamma);

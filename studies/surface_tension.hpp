@@ -29,8 +29,9 @@ struct SurfaceTensionResult {
   std::vector<SurfaceTensionPoint> points;
   calibration::LinearFit fit;
   std::optional<double> target_gamma;
-  std::optional<double> alpha1_for_target;          // from the linear fit
-  std::optional<double> alpha1_for_target_interp;   // between measured points (monotone), if bracketed
+  std::optional<double> alpha1_for_target;  // from the linear fit
+  std::optional<double>
+      alpha1_for_target_interp;  // between measured points (monotone), if bracketed
   double wall_s = 0;
 };
 
@@ -42,7 +43,8 @@ struct CalibrationProgress {
 
 // Throws std::invalid_argument for an empty or non-positive alpha1 list, and
 // std::runtime_error when fewer than two runs give a usable gamma.
-SurfaceTensionResult calibrate_surface_tension(const core::Scene& base, const std::vector<double>& alpha1,
+SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
+                                               const std::vector<double>& alpha1,
                                                std::optional<double> target_gamma,
                                                const CalibrationProgress& progress = {});
 

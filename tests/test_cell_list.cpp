@@ -61,7 +61,8 @@ void check_against_brute_force(Particles<Dim>& p, double radius) {
   cl.build(p, radius);
   // build() permutes every field consistently: each id still has its position.
   bool positions_ok = true;
-  for (std::size_t i = 0; i < p.size(); ++i) positions_ok = positions_ok && p.x[i] == x_by_id[p.id[i]];
+  for (std::size_t i = 0; i < p.size(); ++i)
+    positions_ok = positions_ok && p.x[i] == x_by_id[p.id[i]];
   REQUIRE(positions_ok);
   std::size_t visits = 0;
   const Pairs found = cell_pairs(p, cl, visits);
@@ -70,18 +71,22 @@ void check_against_brute_force(Particles<Dim>& p, double radius) {
   CHECK((after == before));
   // Report the first few misses, if any, for diagnosis.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> missing, extra;
-  std::set_difference(before.begin(), before.end(), found.begin(), found.end(), std::back_inserter(missing));
-  std::set_difference(found.begin(), found.end(), before.begin(), before.end(), std::back_inserter(extra));
+  std::set_difference(before.begin(), before.end(), found.begin(), found.end(),
+                      std::back_inserter(missing));
+  std::set_difference(found.begin(), found.end(), before.begin(), before.end(),
+                      std::back_inserter(extra));
   CAPTURE(missing.size(), extra.size(), before.size());
   if (!missing.empty()) {
     const auto [a, b] = missing.front();
-    CAPTURE(a, b, x_by_id[a].transpose(), x_by_id[b].transpose(), (x_by_id[a] - x_by_id[b]).norm() / radius);
+    CAPTURE(a, b, x_by_id[a].transpose(), x_by_id[b].transpose(),
+            (x_by_id[a] - x_by_id[b]).norm() / radius);
     CHECK(missing.empty());
   }
   CHECK((found == before));
   // Every particle finds itself (r2 = 0).
   bool self_ok = true;
-  for (std::size_t i = 0; i < p.size(); ++i) self_ok = self_ok && found.count({p.id[i], p.id[i]}) == 1;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    self_ok = self_ok && found.count({p.id[i], p.id[i]}) == 1;
   CHECK(self_ok);
 }
 
@@ -120,7 +125,8 @@ TEST_CASE("CellList: 3D random clouds equal brute force", "[neighbours]") {
   }
 }
 
-TEST_CASE("CellList: 2D lattices with points exactly on cell borders equal brute force", "[neighbours]") {
+TEST_CASE("CellList: 2D lattices with points exactly on cell borders equal brute force",
+          "[neighbours]") {
   // Lattice spacings that are integer fractions of the radius, so points fall at
   // integer multiples of the cell size from the grid origin (the lowest point),
   // and pairs at exactly the radius (to rounding) are common. Radii that are not
@@ -135,20 +141,22 @@ TEST_CASE("CellList: 2D lattices with points exactly on cell borders equal brute
         const int n = 8 * per_cell;
         for (int i = 0; i < n; ++i)
           for (int j = 0; j < n; ++j)
-            p.add(dca::core::Vec<2>(offset + i * s, offset + j * s), dca::core::Vec<2>::Zero(), 1.0, Phase::liquid);
+            p.add(dca::core::Vec<2>(offset + i * s, offset + j * s), dca::core::Vec<2>::Zero(), 1.0,
+                  Phase::liquid);
         check_against_brute_force(p, radius);
       }
     }
   }
 }
 
-// Regression test for a bug fixed in the engine (the text says how it was): cell_list.hpp assigns cells by
-// floor((x - origin) * inv_cell) with inv_cell = 1 / radius. The rounding of that
-// product can put a point just below a border into the next cell, e.g. r = 0.1,
-// x = nextafter(0.9, 0) = 0.8999999999999999 gives (x - lo) * 10 = 9.0 -> cell 9,
-// while x = nextafter(0.8, 0) gives 7.999999999999999 -> cell 7: the two are
-// 0.0999999999999999 < r apart but two cells apart, so neither sees the other.
-TEST_CASE("CellList: points one ulp either side of cell borders equal brute force", "[neighbours]") {
+// Regression test for a bug fixed in the engine (the text says how it was): cell_list.hpp assigns
+// cells by floor((x - origin) * inv_cell) with inv_cell = 1 / radius. The rounding of that product
+// can put a point just below a border into the next cell, e.g. r = 0.1, x = nextafter(0.9, 0) =
+// 0.8999999999999999 gives (x - lo) * 10 = 9.0 -> cell 9, while x = nextafter(0.8, 0)
+// gives 7.999999999999999 -> cell 7: the two are 0.0999999999999999 < r apart but two cells apart,
+// so neither sees the other.
+TEST_CASE("CellList: points one ulp either side of cell borders equal brute force",
+          "[neighbours]") {
   // Adversarial: each lattice point k * radius also gets copies one ulp below and
   // above it. A pair (k r - ulp, (k+1) r - ulp) is closer than r, so it must be
   // found even when the rounding of (x - lo) / r puts the two points two cells apart.
@@ -174,8 +182,8 @@ TEST_CASE("CellList: 3D lattice on cell borders equals brute force", "[neighbour
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
-          p.add(dca::core::Vec<3>(i * radius, j * radius * 0.5, k * radius), dca::core::Vec<3>::Zero(), 1.0,
-                Phase::liquid);
+          p.add(dca::core::Vec<3>(i * radius, j * radius * 0.5, k * radius),
+                dca::core::Vec<3>::Zero(), 1.0, Phase::liquid);
     check_against_brute_force(p, radius);
   }
 }
@@ -188,7 +196,8 @@ TEST_CASE("CellList: degenerate clouds (one particle, all coincident, a line)", 
   }
   {
     Particles<2> p;
-    for (int i = 0; i < 20; ++i) p.add(dca::core::Vec<2>(1.0, 1.0), dca::core::Vec<2>::Zero(), 1.0, Phase::liquid);
+    for (int i = 0; i < 20; ++i)
+      p.add(dca::core::Vec<2>(1.0, 1.0), dca::core::Vec<2>::Zero(), 1.0, Phase::liquid);
     check_against_brute_force(p, 0.1);  // 400 pairs, all at r2 = 0
   }
   {
@@ -202,7 +211,8 @@ TEST_CASE("CellList: degenerate clouds (one particle, all coincident, a line)", 
 TEST_CASE("Particles: permute reorders every field together", "[neighbours]") {
   Particles<2> p;
   for (int i = 0; i < 5; ++i)
-    p.add(dca::core::Vec<2>(i, -i), dca::core::Vec<2>(10 + i, 0), 1.0 + i, i % 2 ? Phase::solid : Phase::liquid);
+    p.add(dca::core::Vec<2>(i, -i), dca::core::Vec<2>(10 + i, 0), 1.0 + i,
+          i % 2 ? Phase::solid : Phase::liquid);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.rho[i] = 100 + i;
     p.p[i] = 200 + i;

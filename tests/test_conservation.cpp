@@ -62,7 +62,8 @@ PairLaw default_law() {
 
 }  // namespace
 
-TEST_CASE("Forces: pressure, viscosity and each pair law conserve momentum to round-off", "[conservation]") {
+TEST_CASE("Forces: pressure, viscosity and each pair law conserve momentum to round-off",
+          "[conservation]") {
   struct Case {
     std::string name;
     bool pressure, viscosity;
@@ -83,7 +84,8 @@ TEST_CASE("Forces: pressure, viscosity and each pair law conserve momentum to ro
     // viscosity acts on approaching pairs.
     Scene s = block_scene(24, 24);
     s.forces.pressure = c.pressure;
-    if (c.viscosity) s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
+    if (c.viscosity)
+      s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
     if (c.law.index() != 0) s.forces.pair_force = PairForceSpec{c.law, {5.42e-4, 5.69e-4}};
     Simulation<2> sim(s);
     auto& p = sim.particles();
@@ -182,7 +184,8 @@ TEST_CASE("Simulation: a lattice block at rest has no force in its interior", "[
     Scene s = block_scene(50, 50);
     Simulation<2> sim(s);
     const RestState r = rest_state(sim, 50);
-    const double L0 = s.resolution.L0, h = s.resolution.h(), rho0 = s.material.rho0, c = s.material.sound_speed;
+    const double L0 = s.resolution.L0, h = s.resolution.h(), rho0 = s.material.rho0,
+                 c = s.material.sound_speed;
     const double m = rho0 * L0 * L0, rc = 3 * h;
     const dca::core::GaussianKernel<2> k{h, 3.0};
     const double mw_rc = m * k.w(rc * rc), mgw_rc = m * std::abs(k.dwdr_over_r(rc * rc)) * rc;
@@ -202,7 +205,8 @@ TEST_CASE("Simulation: a lattice block at rest has no force in its interior", "[
   }
 }
 
-TEST_CASE("Simulation: a pressure-only block released from rest moves only near its edge", "[conservation]") {
+TEST_CASE("Simulation: a pressure-only block released from rest moves only near its edge",
+          "[conservation]") {
   // Domain of dependence: a_i depends on positions within 2 r_c (density, then its
   // gradient), so after one kick-drift-kick step from rest (v_1 = (a_0 + a_1) dt/2)
   // a particle farther than 4 r_c from every edge is exactly at rest up to
@@ -269,7 +273,8 @@ EnergyRun run_energy(double cfl_sound) {
 
 }  // namespace
 
-TEST_CASE("Simulation: a pressure-only block released from rest conserves energy", "[conservation]") {
+TEST_CASE("Simulation: a pressure-only block released from rest conserves energy",
+          "[conservation]") {
   // A 30 x 30 block, pressure only, no viscosity, no pair force, at rest. Its edge
   // is under tension (density deficit) and it contracts and rings. With summation
   // density, the symmetric pressure force is the Euler-Lagrange force of

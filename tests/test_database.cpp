@@ -19,7 +19,8 @@ struct TempPath {
   std::filesystem::path path;
   TempPath() {
     std::random_device rd;
-    path = std::filesystem::temp_directory_path() / ("dca_test_db_" + std::to_string(rd()) + ".sqlite");
+    path = std::filesystem::temp_directory_path() /
+           ("dca_test_db_" + std::to_string(rd()) + ".sqlite");
   }
   ~TempPath() {
     std::error_code ec;

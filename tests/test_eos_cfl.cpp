@@ -49,7 +49,8 @@ TEST_CASE("TaitEos: pressure matches Eq. 5 by hand", "[eos]") {
   // By hand: 1.01^7 = 1.0721353521, 1281.857 * 0.0721353521 = 92.4672 Pa (6 digits).
   CHECK(p101 == Approx(92.4672).epsilon(1e-5));
   // Tension below rho0, bounded by -c^2 rho0 / chi as rho -> 0.
-  CHECK(eos.pressure(0.99 * rho0) == Approx(c * c * rho0 / 7.0 * (std::pow(0.99, 7) - 1.0)).epsilon(1e-13));
+  CHECK(eos.pressure(0.99 * rho0) ==
+        Approx(c * c * rho0 / 7.0 * (std::pow(0.99, 7) - 1.0)).epsilon(1e-13));
   CHECK(eos.pressure(0.99 * rho0) < 0.0);
   CHECK(eos.pressure(1e-12 * rho0) == Approx(-eos.stiffness()).epsilon(1e-12));
   // Linearised: dP/drho = c^2 at rho0 (central difference, relative step 1e-6:
@@ -61,7 +62,8 @@ TEST_CASE("TaitEos: pressure matches Eq. 5 by hand", "[eos]") {
 TEST_CASE("TaitEos: a non-integer exponent uses the general power", "[eos]") {
   const TaitEos eos{1000.0, 10.0, 7.5};
   // The pow() branch: one rounding in pow, amplified by x^chi / (x^chi - 1) ~ 14 at x = 1.01.
-  CHECK(eos.pressure(1010.0) == Approx(100.0 * 1000.0 / 7.5 * (std::pow(1.01, 7.5) - 1.0)).epsilon(1e-13));
+  CHECK(eos.pressure(1010.0) ==
+        Approx(100.0 * 1000.0 / 7.5 * (std::pow(1.01, 7.5) - 1.0)).epsilon(1e-13));
   CHECK(eos.pressure(1000.0) == 0.0);
 }
 
@@ -103,11 +105,11 @@ TEST_CASE("Simulation: CFL limits after a step follow the current v_max and a_ma
   CHECK(lim.min() == std::min({lim.sound, lim.force, lim.viscous}));
 }
 
-// Regression test for a bug fixed in the engine (the text says how it was): Simulation's constructor evaluates the
-// initial accelerations (refresh()) but never updates v_max_ / a_max_ (only
-// check_state() does, inside step()), so right after construction dt_limits()
-// reports force = inf. Consequences: the constructor's fixed-dt check ignores the
-// force limit, and the first adaptive step uses the sound limit only.
+// Regression test for a bug fixed in the engine (the text says how it was): Simulation's
+// constructor evaluates the initial accelerations (refresh()) but never updates v_max_ / a_max_
+// (only check_state() does, inside step()), so right after construction dt_limits() reports force =
+// inf. Consequences: the constructor's fixed-dt check ignores the force limit, and the first
+// adaptive step uses the sound limit only.
 TEST_CASE("Simulation: dt_limits after construction include the force limit", "[cfl]") {
   Scene s = lattice_scene(20);
   Simulation<2> sim(s);
@@ -125,8 +127,8 @@ TEST_CASE("Simulation: the first adaptive step respects the force limit", "[cfl]
   // for the rounding of the comparison).
   Scene s = lattice_scene(30);
   s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
-  s.forces.pair_force = dca::core::PairForceSpec{dca::core::with_defaults<dca::core::TartakovskyPanchenko>(),
-                                                 {5.42e-4, 5.69e-4}};
+  s.forces.pair_force = dca::core::PairForceSpec{
+      dca::core::with_defaults<dca::core::TartakovskyPanchenko>(), {5.42e-4, 5.69e-4}};
   Simulation<2> sim(s);
   const double amax0 = max_norm(sim.particles().a);
   const double force_limit = 0.25 * std::sqrt(s.resolution.h() / amax0);

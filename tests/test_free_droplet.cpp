@@ -16,8 +16,8 @@ using namespace dca::core;
 namespace {
 
 Scene droplet(int nx, int ny, std::vector<std::string> extra = {}) {
-  std::vector<std::string> sets = {"geometry.blocks=[{\"phase\":\"liquid\",\"cells\":[" + std::to_string(nx) + "," +
-                                   std::to_string(ny) + "]}]"};
+  std::vector<std::string> sets = {"geometry.blocks=[{\"phase\":\"liquid\",\"cells\":[" +
+                                   std::to_string(nx) + "," + std::to_string(ny) + "]}]"};
   sets.insert(sets.end(), extra.begin(), extra.end());
   return load_scene(DCA_SOURCE_DIR "/scenes/free_droplet_quick.json", sets);
 }
@@ -86,15 +86,18 @@ TEST_CASE("FreeDroplet: gamma rises with alpha1 over the paper's range", "[dropl
   }
 }
 
-TEST_CASE("FreeDroplet: gamma is linear in alpha1 with R^2 >= 0.99", "[droplet][physics][!mayfail]") {
+TEST_CASE("FreeDroplet: gamma is linear in alpha1 with R^2 >= 0.99",
+          "[droplet][physics][!mayfail]") {
   // The issue's target. Measured not to hold for the default model (concave
   // curve); this case reports the R^2 on every run without failing CI.
-  const auto res = dca::studies::calibrate_surface_tension(droplet(30, 30), {2.0e-5, 2.85e-4, 5.5e-4}, std::nullopt);
+  const auto res = dca::studies::calibrate_surface_tension(droplet(30, 30),
+                                                           {2.0e-5, 2.85e-4, 5.5e-4}, std::nullopt);
   INFO("slope " << res.fit.slope << " intercept " << res.fit.intercept << " R^2 " << res.fit.r2);
   CHECK(res.fit.r2 >= 0.99);
 }
 
-TEST_CASE("Simulation: identical results for the same inputs and for 1 or 2 threads", "[determinism]") {
+TEST_CASE("Simulation: identical results for the same inputs and for 1 or 2 threads",
+          "[determinism]") {
   // Per-particle sums in a fixed neighbour order: no atomics, no reductions whose
   // order depends on the schedule, so the trajectories agree bit for bit.
   auto positions = [](unsigned threads) {

@@ -2,6 +2,8 @@
 // in 2D and 3D, and the discrete lattice density sum at the paper's resolution.
 #include <catch2/catch.hpp>
 
+#include "tests/quadrature.hpp"
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -17,47 +19,9 @@ using dca::core::GaussianKernel;
 
 namespace {
 
+using dca::test::integrate_1d;
+
 constexpr double kPi = std::numbers::pi;
-
-// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n).
-struct GaussLegendre {
-  std::vector<double> x, w;
-  explicit GaussLegendre(int n) : x(n), w(n) {
-    for (int i = 0; i < n; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      x[i] = z;
-      w[i] = 2.0 / ((1 - z * z) * dp * dp);
-    }
-  }
-};
-
-// Composite Gauss-Legendre over [a, b] split at the given interior breaks (so that
-// piecewise polynomials are integrated exactly), `panels` panels per piece.
-template <class F>
-double integrate_1d(F&& f, std::vector<double> breaks, int panels = 40) {
-  static const GaussLegendre gl(10);
-  double s = 0;
-  for (std::size_t p = 0; p + 1 < breaks.size(); ++p) {
-    const double a = breaks[p], b = breaks[p + 1], d = (b - a) / panels;
-    for (int k = 0; k < panels; ++k) {
-      const double lo = a + k * d, mid = lo + 0.5 * d;
-      for (std::size_t i = 0; i < gl.x.size(); ++i) s += 0.5 * d * gl.w[i] * f(mid + 0.5 * d * gl.x[i]);
-    }
-  }
-  return s;
-}
 
 // Integrals over the disc / ball (radius = the last break) of a radial kernel, done as genuine
 // Dim-dimensional quadratures: radial Gauss-Legendre times an angular rule that is
@@ -75,7 +39,7 @@ void ball_integrals(W&& w, G&& g, std::vector<double> breaks, double& mass,
       dirs.push_back({V(std::cos(phi), std::sin(phi)), 2 * kPi / nphi});
     }
   } else {
-    static const GaussLegendre glmu(12);
+    static const dca::test::GaussLegendre glmu(12);
     constexpr int nphi = 24;
     for (std::size_t i = 0; i < glmu.x.size(); ++i)
       for (int k = 0; k < nphi; ++k) {
@@ -129,8 +93,8 @@ void check_gaussian(double cutoff_over_h) {
   const double rc = k.support();
   double mass;
   Eigen::Matrix<double, Dim, Dim> mom;
-  ball_integrals<Dim>([&](double r2) { return k.w(r2); }, [&](double r2) { return k.dwdr_over_r(r2); },
-                      {0.0, rc}, mass, mom);
+  ball_integrals<Dim>([&](double r2) { return k.w(r2); },
+                      [&](double r2) { return k.dwdr_over_r(r2); }, {0.0, rc}, mass, mom);
   const double qc = cutoff_over_h;
   CAPTURE(Dim, cutoff_over_h, mass, mom);
   // Tolerance: 40 panels of 10-point Gauss-Legendre integrate these smooth
@@ -165,7 +129,8 @@ void check_spline() {
   constexpr double tol = 1e-12;
   CHECK(mass == Approx(1.0).margin(tol).epsilon(0));
   for (int a = 0; a < Dim; ++a)
-    for (int b = 0; b < Dim; ++b) CHECK(mom(a, b) == Approx(a == b ? -1.0 : 0.0).margin(tol).epsilon(0));
+    for (int b = 0; b < Dim; ++b)
+      CHECK(mom(a, b) == Approx(a == b ? -1.0 : 0.0).margin(tol).epsilon(0));
 }
 
 }  // namespace
@@ -183,7 +148,8 @@ TEST_CASE("GaussianKernel: sigma_d matches the closed forms and W(0) = sigma_d",
   // Exact closed forms from MODEL.md (Eq. 7); the only error is the last-bit
   // rounding of pi^{3/2} (pow vs product), so 1e-15 relative.
   CHECK(GaussianKernel<2>{h}.sigma() == Approx(1.0 / (kPi * h * h)).epsilon(1e-15));
-  CHECK(GaussianKernel<3>{h}.sigma() == Approx(1.0 / (kPi * std::sqrt(kPi) * h * h * h)).epsilon(1e-15));
+  CHECK(GaussianKernel<3>{h}.sigma() ==
+        Approx(1.0 / (kPi * std::sqrt(kPi) * h * h * h)).epsilon(1e-15));
   CHECK(GaussianKernel<2>{h}.w(0.0) == GaussianKernel<2>{h}.sigma());
   CHECK(GaussianKernel<2>{h}.support() == Approx(3 * h).epsilon(1e-15));  // default cut-off 3h
 }
@@ -202,7 +168,8 @@ TEST_CASE("GaussianKernel: dwdr_over_r is the derivative of w", "[kernel]") {
   }
 }
 
-TEST_CASE("CubicSplineKernel: 2D and 3D normalisation and gradient moment to quadrature error", "[kernel]") {
+TEST_CASE("CubicSplineKernel: 2D and 3D normalisation and gradient moment to quadrature error",
+          "[kernel]") {
   check_spline<2>();
   check_spline<3>();
 }
@@ -249,7 +216,8 @@ TEST_CASE("Kernels: W is even and grad W antisymmetric in the pair", "[kernel]")
     // Both orderings compute the same r^2 (x^2 is even bit for bit), so W_ij == W_ji
     // and grad_i W_ij == -grad_j W_ji exactly: no tolerance.
     CHECK(g.w(dij.squaredNorm()) == g.w(dji.squaredNorm()));
-    const V gi = g.dwdr_over_r(dij.squaredNorm()) * dij, gj = g.dwdr_over_r(dji.squaredNorm()) * dji;
+    const V gi = g.dwdr_over_r(dij.squaredNorm()) * dij,
+            gj = g.dwdr_over_r(dji.squaredNorm()) * dji;
     CHECK((gi + gj).norm() == 0.0);
     const double rij = dij.norm(), rji = dji.norm();
     CHECK(s.w_r(rij) == s.w_r(rji));
@@ -260,7 +228,8 @@ TEST_CASE("Kernels: W is even and grad W antisymmetric in the pair", "[kernel]")
   }
 }
 
-TEST_CASE("GaussianKernel: lattice sum of m W at h = 3 L0 is rho0 up to the truncation", "[kernel]") {
+TEST_CASE("GaussianKernel: lattice sum of m W at h = 3 L0 is rho0 up to the truncation",
+          "[kernel]") {
   const double L0 = 2.5e-5, rho0 = 997.0, h = 3 * L0, m = rho0 * L0 * L0;
   auto lattice_rho = [&](double cutoff_over_h) {
     const GaussianKernel<2> k{h, cutoff_over_h};
@@ -289,7 +258,8 @@ TEST_CASE("GaussianKernel: lattice sum of m W at h = 3 L0 is rho0 up to the trun
   CHECK(deficit < 1.3 * std::exp(-9.0));
 }
 
-TEST_CASE("Simulation: interior summation density on a lattice equals the lattice sum", "[kernel][density]") {
+TEST_CASE("Simulation: interior summation density on a lattice equals the lattice sum",
+          "[kernel][density]") {
   // A 31 x 31 block: the centre particle is 15 L0 from the edge, beyond the
   // 9 L0 cut-off, so its summation density is the infinite-lattice sum.
   dca::core::Scene s;
@@ -298,7 +268,8 @@ TEST_CASE("Simulation: interior summation density on a lattice equals the lattic
   b.cells = {31, 31, 1};
   s.blocks.push_back(b);
   dca::core::Simulation<2> sim(s);
-  const double L0 = s.resolution.L0, h = s.resolution.h(), rho0 = s.material.rho0, m = rho0 * L0 * L0;
+  const double L0 = s.resolution.L0, h = s.resolution.h(), rho0 = s.material.rho0,
+               m = rho0 * L0 * L0;
   const GaussianKernel<2> k{h, 3.0};
   // Reference: the lattice points strictly inside the cut circle, plus the ones at
   // |r| = r_c to rounding (the (9, 0)-type points and their images), which the

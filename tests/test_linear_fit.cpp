@@ -89,13 +89,15 @@ TEST_CASE("fit_linear: a flat line cannot be inverted", "[calibration]") {
 }
 
 TEST_CASE("fit_linear: bad inputs throw invalid_argument", "[calibration]") {
-  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_AS(fit_linear({1.0, 2.0}, {1.0}), std::invalid_argument);          // sizes differ
-  CHECK_THROWS_AS(fit_linear({}, {}), std::invalid_argument);                     // no points
-  CHECK_THROWS_AS(fit_linear({1.0}, {1.0}), std::invalid_argument);               // one point
+  const double nan = std::numeric_limits<double>::quiet_NaN(),
+               inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(fit_linear({1.0, 2.0}, {1.0}), std::invalid_argument);  // sizes differ
+  CHECK_THROWS_AS(fit_linear({}, {}), std::invalid_argument);             // no points
+  CHECK_THROWS_AS(fit_linear({1.0}, {1.0}), std::invalid_argument);       // one point
   CHECK_THROWS_AS(fit_linear({1.0, 2.0, nan}, {1.0, 2.0, 3.0}), std::invalid_argument);
   CHECK_THROWS_AS(fit_linear({1.0, 2.0, 3.0}, {1.0, inf, 3.0}), std::invalid_argument);
-  CHECK_THROWS_AS(fit_linear({2.0, 2.0, 2.0}, {1.0, 2.0, 3.0}), std::invalid_argument);  // all x equal
+  CHECK_THROWS_AS(fit_linear({2.0, 2.0, 2.0}, {1.0, 2.0, 3.0}),
+                  std::invalid_argument);  // all x equal
 }
 
 TEST_CASE("monotone_inverse: interpolates inside the measured range only", "[fit]") {
@@ -103,7 +105,7 @@ TEST_CASE("monotone_inverse: interpolates inside the measured range only", "[fit
   REQUIRE(dca::calibration::monotone_inverse(x, y, 15));
   CHECK(*dca::calibration::monotone_inverse(x, y, 15) == Approx(1.5).epsilon(1e-14));
   CHECK(*dca::calibration::monotone_inverse(x, y, 22.5) == Approx(3.0).epsilon(1e-14));
-  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 9));   // below the range
-  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 26));  // above the range
+  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 9));                    // below the range
+  CHECK_FALSE(dca::calibration::monotone_inverse(x, y, 26));                   // above the range
   CHECK_FALSE(dca::calibration::monotone_inverse({1, 2, 3}, {1, 3, 2}, 2.5));  // not monotone
 }

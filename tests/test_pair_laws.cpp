@@ -9,6 +9,7 @@
 
 #include "core/forces/pair_force.hpp"
 #include "core/params.hpp"
+#include "tests/quadrature.hpp"
 
 using namespace dca::core;
 
@@ -16,43 +17,9 @@ namespace {
 
 constexpr double kL0 = 2.5e-5, kH = 3 * kL0;  // Table 1 resolution
 
-// Composite 10-point Gauss-Legendre on [a, b], split at `breaks`.
-struct GL {
-  std::vector<double> x, w;
-  GL() : x(10), w(10) {
-    const int n = 10;
-    for (int i = 0; i < n; ++i) {
-      double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      x[i] = z;
-      w[i] = 2.0 / ((1 - z * z) * dp * dp);
-    }
-  }
-};
-
 template <class F>
-double quad(F&& f, std::vector<double> breaks, int panels = 64) {
-  static const GL gl;
-  double s = 0;
-  for (std::size_t p = 0; p + 1 < breaks.size(); ++p) {
-    const double d = (breaks[p + 1] - breaks[p]) / panels;
-    for (int k = 0; k < panels; ++k) {
-      const double mid = breaks[p] + (k + 0.5) * d;
-      for (int i = 0; i < 10; ++i) s += 0.5 * d * gl.w[i] * f(mid + 0.5 * d * gl.x[i]);
-    }
-  }
-  return s;
+double quad(F&& f, std::vector<double> breaks) {
+  return dca::test::integrate_1d(f, std::move(breaks), 64);
 }
 
 template <class Law>
@@ -83,7 +50,9 @@ TEST_CASE("TartakovskyPanchenko: shape, cut and shift as documented", "[pair_law
   CHECK(tp.range() == Approx(rc).epsilon(1e-15));
   // Formula of pair_tartakovsky_panchenko.hpp evaluated independently: F/alpha =
   // (S/L0) [A exp(-r^2/(2 eps0^2)) - exp(-r^2/(2 eps^2)) - shift]; a few roundings, 1e-13.
-  auto g = [&](double r) { return tp.amp * std::exp(-r * r / (2 * eps0 * eps0)) - std::exp(-r * r / (2 * eps * eps)); };
+  auto g = [&](double r) {
+    return tp.amp * std::exp(-r * r / (2 * eps0 * eps0)) - std::exp(-r * r / (2 * eps * eps));
+  };
   for (double q : {0.0, 0.3, 1.0, 2.0, 2.9}) {
     const double r = q * kH;
     CAPTURE(q);
@@ -92,11 +61,12 @@ TEST_CASE("TartakovskyPanchenko: shape, cut and shift as documented", "[pair_law
   // Shifted to zero at the cut (no force jump as pairs cross r_c): round-off of
   // the shift's subtraction only, relative to the core value f(0).
   CHECK(std::abs(tp.f(rc)) <= 1e-14 * tp.f(0.0));
-  CHECK(tp.f(0.0) > 0);        // repulsive core
-  CHECK(tp.f(2 * eps) < 0);    // attractive beyond
+  CHECK(tp.f(0.0) > 0);      // repulsive core
+  CHECK(tp.f(2 * eps) < 0);  // attractive beyond
 }
 
-TEST_CASE("TartakovskyPanchenko: auto amplitude A = 7.748 and zero mean-field virial", "[pair_law]") {
+TEST_CASE("TartakovskyPanchenko: auto amplitude A = 7.748 and zero mean-field virial",
+          "[pair_law]") {
   const auto tp = prepared(with_defaults<TartakovskyPanchenko>());
   REQUIRE(tp.A == 0.0);  // the default means "auto"
   // MODEL.md: A = 7.748 (zero mean-field virial including the cut and shift),
@@ -108,8 +78,10 @@ TEST_CASE("TartakovskyPanchenko: auto amplitude A = 7.748 and zero mean-field vi
   // ~1e-13), so 1e-10.
   const double rc = 3 * kH, eps = rc / 3.5, eps0 = eps / 2;
   auto gauss = [](double r, double e) { return std::exp(-r * r / (2 * e * e)); };
-  const double att = quad([&](double r) { return r * r * (gauss(r, eps) - gauss(rc, eps)); }, {0, rc});
-  const double rep = quad([&](double r) { return r * r * (gauss(r, eps0) - gauss(rc, eps0)); }, {0, rc});
+  const double att =
+      quad([&](double r) { return r * r * (gauss(r, eps) - gauss(rc, eps)); }, {0, rc});
+  const double rep =
+      quad([&](double r) { return r * r * (gauss(r, eps0) - gauss(rc, eps0)); }, {0, rc});
   CHECK(tp.amp == Approx(att / rep).epsilon(1e-10));
   CHECK(zero_virial_amplitude(eps0, eps, rc, 2) == Approx(att / rep).epsilon(1e-10));
   // The mean-field virial vanishes, relative to its attractive part alone
@@ -126,7 +98,8 @@ TEST_CASE("TartakovskyPanchenko: auto amplitude A = 7.748 and zero mean-field vi
   CHECK(p_att == Approx(virial_gl(att_only, {0, rc})).epsilon(1e-10));
 }
 
-TEST_CASE("TartakovskyPanchenko: default mean-field gamma is 0.28 N/m at alpha1 = 5.42e-4 J", "[pair_law]") {
+TEST_CASE("TartakovskyPanchenko: default mean-field gamma is 0.28 N/m at alpha1 = 5.42e-4 J",
+          "[pair_law]") {
   const auto tp = prepared(with_defaults<TartakovskyPanchenko>());
   const double gamma = mean_field_gamma_per_alpha(tp, kL0) * 5.42e-4;
   CAPTURE(gamma);
@@ -142,7 +115,8 @@ TEST_CASE("TartakovskyPanchenko: default mean-field gamma is 0.28 N/m at alpha1 
         Approx(2 * mean_field_gamma_per_alpha(tp, kL0)).epsilon(1e-14));
 }
 
-TEST_CASE("PaperPotential: mean-field gamma matches n^2 alpha (D h2^3 - C h1^3) / 4", "[pair_law]") {
+TEST_CASE("PaperPotential: mean-field gamma matches n^2 alpha (D h2^3 - C h1^3) / 4",
+          "[pair_law]") {
   // For U = alpha [C w(r/h1) - D w(r/h2)] with int_0^2 q^2 w(q) dq = 1/4 (the
   // dimensionless spline), gamma = -n^2 int r^2 U dr = n^2 alpha (D h2^3 - C h1^3) / 4
   // (MODEL.md). The force has kinks in its derivative at h_k and 2 h_k, where
@@ -167,12 +141,14 @@ TEST_CASE("PaperPotential: mean-field gamma matches n^2 alpha (D h2^3 - C h1^3) 
   CHECK(def.C == Approx(std::pow(0.5 / 0.33, 2) * def.D).epsilon(1e-15));
   auto att = def;
   att.C = 0;
-  CHECK(std::abs(mean_field_virial_per_alpha(def, kL0)) <= 1e-8 * std::abs(mean_field_virial_per_alpha(att, kL0)));
+  CHECK(std::abs(mean_field_virial_per_alpha(def, kL0)) <=
+        1e-8 * std::abs(mean_field_virial_per_alpha(att, kL0)));
   // The force is F = -U' (positive = repulsive): check against a central difference
   // of U (step 1e-6 h: truncation ~1e-12, round-off ~1e-10 of |U'|) at points away
   // from the kinks.
   auto U = [&](double r) {
-    return def.C * CubicSplineKernel<2>::shape(r / def.h1) - def.D * CubicSplineKernel<2>::shape(r / def.h2);
+    return def.C * CubicSplineKernel<2>::shape(r / def.h1) -
+           def.D * CubicSplineKernel<2>::shape(r / def.h2);
   };
   for (double q : {0.1, 0.25, 0.5, 0.8, 0.95}) {
     const double r = q * kH, d = 1e-6 * kH;
@@ -191,7 +167,8 @@ TEST_CASE("LiuMeakinHuang: auto C = (h2/h1)^3 gives zero mean-field virial in 2D
   auto att = l;
   att.amp = 0;
   // Spline integrands (C2, piecewise cubic): Simpson error ~1e-13; tolerance 1e-9.
-  CHECK(std::abs(mean_field_virial_per_alpha(l, kL0)) <= 1e-9 * std::abs(mean_field_virial_per_alpha(att, kL0)));
+  CHECK(std::abs(mean_field_virial_per_alpha(l, kL0)) <=
+        1e-9 * std::abs(mean_field_virial_per_alpha(att, kL0)));
   CHECK(mean_field_virial_per_alpha(att, kL0) ==
         Approx(virial_gl(att, {0, l.h1, 2 * l.h1, l.h2, 2 * l.h2})).epsilon(1e-9));
 }

@@ -46,7 +46,8 @@ struct TempFile {
   std::filesystem::path path;
   explicit TempFile(const std::string& content) {
     std::random_device rd;
-    path = std::filesystem::temp_directory_path() / ("dca_test_scene_" + std::to_string(rd()) + ".json");
+    path = std::filesystem::temp_directory_path() /
+           ("dca_test_scene_" + std::to_string(rd()) + ".json");
     std::ofstream(path, std::ios::binary) << content;
   }
   ~TempFile() {
@@ -58,8 +59,8 @@ struct TempFile {
 struct BadInput {
   const char* what;
   std::function<void(json&)> edit;
-  const char* path;      // expected SceneError::path()
-  const char* message;   // a fragment the message must contain
+  const char* path;     // expected SceneError::path()
+  const char* message;  // a fragment the message must contain
 };
 
 }  // namespace
@@ -76,68 +77,128 @@ TEST_CASE("parse_scene: the minimal scene is valid", "[scene][errors]") {
 TEST_CASE("parse_scene: bad inputs name their JSON path", "[scene][errors]") {
   const BadInput cases[] = {
       // Unknown keys, with a did-you-mean hint for a near miss.
-      {"unknown top-level key", [](json& j) { j["materal"] = json::object(); }, "/materal", "did you mean 'material'"},
-      {"unknown nested key", [](json& j) { j["resolution"] = {{"h_over_l0", 3.0}}; }, "/resolution/h_over_l0",
-       "did you mean 'h_over_L0'"},
+      {"unknown top-level key", [](json& j) { j["materal"] = json::object(); }, "/materal",
+       "did you mean 'material'"},
+      {"unknown nested key",
+       [](json& j) {
+         j["resolution"] = {{"h_over_l0", 3.0}};
+       },
+       "/resolution/h_over_l0", "did you mean 'h_over_L0'"},
       {"unknown pair-force parameter", [](json& j) { j["forces"]["pair_force"]["alpha"] = 1e-4; },
        "/forces/pair_force/alpha", "did you mean 'alpha1'"},
       {"unknown force", [](json& j) { j["forces"]["gravit"] = json::object(); }, "/forces/gravit",
        "did you mean 'gravity'"},
-      {"unknown block key", [](json& j) { j["geometry"]["blocks"][0]["cell"] = {4, 4}; }, "/geometry/blocks/0/cell",
-       "did you mean 'cells'"},
-      {"far-off unknown key, no hint", [](json& j) { j["zzzzzzzzzz"] = 1; }, "/zzzzzzzzzz", "unknown key"},
+      {"unknown block key",
+       [](json& j) {
+         j["geometry"]["blocks"][0]["cell"] = {4, 4};
+       },
+       "/geometry/blocks/0/cell", "did you mean 'cells'"},
+      {"far-off unknown key, no hint", [](json& j) { j["zzzzzzzzzz"] = 1; }, "/zzzzzzzzzz",
+       "unknown key"},
       // Wrong types.
-      {"string for a number", [](json& j) { j["material"] = {{"rho0", "997"}}; }, "/material/rho0",
-       "expected a number"},
-      {"number for an object", [](json& j) { j["resolution"] = 5; }, "/resolution", "expected an object"},
+      {"string for a number",
+       [](json& j) {
+         j["material"] = {{"rho0", "997"}};
+       },
+       "/material/rho0", "expected a number"},
+      {"number for an object", [](json& j) { j["resolution"] = 5; }, "/resolution",
+       "expected an object"},
       {"number for a string", [](json& j) { j["name"] = 3; }, "/name", "expected a string"},
-      {"bool for a number", [](json& j) { j["time"] = {{"dt", true}}; }, "/time/dt", "expected a number"},
-      {"cells not an array", [](json& j) { j["geometry"]["blocks"][0]["cells"] = 4; }, "/geometry/blocks/0/cells",
-       "expected an array"},
-      {"cells of the wrong length", [](json& j) { j["geometry"]["blocks"][0]["cells"] = {4, 4, 4}; },
+      {"bool for a number",
+       [](json& j) {
+         j["time"] = {{"dt", true}};
+       },
+       "/time/dt", "expected a number"},
+      {"cells not an array", [](json& j) { j["geometry"]["blocks"][0]["cells"] = 4; },
+       "/geometry/blocks/0/cells", "expected an array"},
+      {"cells of the wrong length",
+       [](json& j) {
+         j["geometry"]["blocks"][0]["cells"] = {4, 4, 4};
+       },
        "/geometry/blocks/0/cells", "expected an array of 2"},
       // Out of range.
-      {"negative eta", [](json& j) { j["material"] = {{"eta", -0.04}}; }, "/material/eta", "out of range"},
-      {"zero eta (open bound)", [](json& j) { j["material"] = {{"eta", 0.0}}; }, "/material/eta", "out of range"},
-      {"h_over_L0 = 0", [](json& j) { j["resolution"] = {{"h_over_L0", 0.0}}; }, "/resolution/h_over_L0",
-       "out of range"},
-      {"h_over_L0 < 0", [](json& j) { j["resolution"] = {{"h_over_L0", -3.0}}; }, "/resolution/h_over_L0",
-       "out of range"},
-      {"L0 = 0", [](json& j) { j["resolution"] = {{"L0", 0.0}}; }, "/resolution/L0", "out of range"},
-      {"kernel cut-off below 1 h", [](json& j) { j["kernel"] = {{"cutoff_over_h", 0.5}}; }, "/kernel/cutoff_over_h",
-       "out of range"},
-      {"negative alpha1", [](json& j) { j["forces"]["pair_force"]["alpha1"] = -1e-4; }, "/forces/pair_force/alpha1",
-       "out of range"},
-      {"non-integer cells", [](json& j) { j["geometry"]["blocks"][0]["cells"] = {30.5, 30}; },
+      {"negative eta",
+       [](json& j) {
+         j["material"] = {{"eta", -0.04}};
+       },
+       "/material/eta", "out of range"},
+      {"zero eta (open bound)",
+       [](json& j) {
+         j["material"] = {{"eta", 0.0}};
+       },
+       "/material/eta", "out of range"},
+      {"h_over_L0 = 0",
+       [](json& j) {
+         j["resolution"] = {{"h_over_L0", 0.0}};
+       },
+       "/resolution/h_over_L0", "out of range"},
+      {"h_over_L0 < 0",
+       [](json& j) {
+         j["resolution"] = {{"h_over_L0", -3.0}};
+       },
+       "/resolution/h_over_L0", "out of range"},
+      {"L0 = 0",
+       [](json& j) {
+         j["resolution"] = {{"L0", 0.0}};
+       },
+       "/resolution/L0", "out of range"},
+      {"kernel cut-off below 1 h",
+       [](json& j) {
+         j["kernel"] = {{"cutoff_over_h", 0.5}};
+       },
+       "/kernel/cutoff_over_h", "out of range"},
+      {"negative alpha1", [](json& j) { j["forces"]["pair_force"]["alpha1"] = -1e-4; },
+       "/forces/pair_force/alpha1", "out of range"},
+      {"non-integer cells",
+       [](json& j) {
+         j["geometry"]["blocks"][0]["cells"] = {30.5, 30};
+       },
        "/geometry/blocks/0/cells/0", "integer"},
-      {"zero cells", [](json& j) { j["geometry"]["blocks"][0]["cells"] = {4, 0}; }, "/geometry/blocks/0/cells/1",
-       "out of range"},
-      {"non-integer probe cadence", [](json& j) { j["probes"] = {{"droplet", {{"every", 2.5}}}}; },
+      {"zero cells",
+       [](json& j) {
+         j["geometry"]["blocks"][0]["cells"] = {4, 0};
+       },
+       "/geometry/blocks/0/cells/1", "out of range"},
+      {"non-integer probe cadence",
+       [](json& j) {
+         j["probes"] = {{"droplet", {{"every", 2.5}}}};
+       },
        "/probes/droplet/every", "integer"},
       {"dimension 3", [](json& j) { j["dimension"] = 3; }, "/dimension", "dimension"},
       {"non-integer threads", [](json& j) { j["threads"] = 1.5; }, "/threads", "integer"},
-      {"name with a path separator", [](json& j) { j["name"] = "a/b"; }, "/name", "path separators"},
+      {"name with a path separator", [](json& j) { j["name"] = "a/b"; }, "/name",
+       "path separators"},
       {"empty name", [](json& j) { j["name"] = ""; }, "/name", "non-empty"},
       // Missing or empty sections.
       {"missing forces", [](json& j) { j.erase("forces"); }, "/forces", "required"},
       {"missing geometry", [](json& j) { j.erase("geometry"); }, "/geometry", "required"},
-      {"empty blocks", [](json& j) { j["geometry"]["blocks"] = json::array(); }, "/geometry/blocks", "non-empty"},
-      {"blocks not an array", [](json& j) { j["geometry"]["blocks"] = json::object(); }, "/geometry/blocks",
-       "non-empty array"},
-      {"block without cells", [](json& j) { j["geometry"]["blocks"][0].erase("cells"); }, "/geometry/blocks/0/cells",
-       "required"},
+      {"empty blocks", [](json& j) { j["geometry"]["blocks"] = json::array(); }, "/geometry/blocks",
+       "non-empty"},
+      {"blocks not an array", [](json& j) { j["geometry"]["blocks"] = json::object(); },
+       "/geometry/blocks", "non-empty array"},
+      {"block without cells", [](json& j) { j["geometry"]["blocks"][0].erase("cells"); },
+       "/geometry/blocks/0/cells", "required"},
       // Unknown names.
       {"unknown pair law", [](json& j) { j["forces"]["pair_force"]["law"] = "lennard_jones"; },
        "/forces/pair_force/law", "unknown law"},
-      {"unknown kernel type", [](json& j) { j["kernel"] = {{"type", "wendland"}}; }, "/kernel/type",
-       "unknown kernel"},
-      {"unknown phase", [](json& j) { j["geometry"]["blocks"][0]["phase"] = "gas"; }, "/geometry/blocks/0/phase",
-       "unknown phase"},
+      {"unknown kernel type",
+       [](json& j) {
+         j["kernel"] = {{"type", "wendland"}};
+       },
+       "/kernel/type", "unknown kernel"},
+      {"unknown phase", [](json& j) { j["geometry"]["blocks"][0]["phase"] = "gas"; },
+       "/geometry/blocks/0/phase", "unknown phase"},
       // Inconsistent combinations.
-      {"steady stop without a droplet probe", [](json& j) { j["stop"] = {{"steady", json::object()}}; },
+      {"steady stop without a droplet probe",
+       [](json& j) {
+         j["stop"] = {{"steady", json::object()}};
+       },
        "/stop/steady", "needs a probe"},
-      {"pressure with parameters", [](json& j) { j["forces"]["pressure"] = {{"k", 1}}; }, "/forces/pressure/k",
-       "unknown key"},
+      {"pressure with parameters",
+       [](json& j) {
+         j["forces"]["pressure"] = {{"k", 1}};
+       },
+       "/forces/pressure/k", "unknown key"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.what);
@@ -159,7 +220,8 @@ TEST_CASE("parse_scene: a top-level value that is not an object", "[scene][error
 
 TEST_CASE("load_scene: missing, empty, blank, malformed and non-object files", "[scene][errors]") {
   {
-    const SceneError e = scene_error_of([] { dca::core::load_scene("/nonexistent/dir/scene.json"); });
+    const SceneError e =
+        scene_error_of([] { dca::core::load_scene("/nonexistent/dir/scene.json"); });
     CHECK(e.path().empty());
     CHECK(std::string(e.what()).find("cannot open") != std::string::npos);
   }
@@ -169,7 +231,8 @@ TEST_CASE("load_scene: missing, empty, blank, malformed and non-object files", "
     CHECK(e.path().empty());
     CHECK(std::string(e.what()).find("is empty") != std::string::npos);
   }
-  for (const char* bad : {"{", "{\"name\": }", "{\"name\": \"t\",}", "not json at all", "{\"a\": 1} trailing"}) {
+  for (const char* bad :
+       {"{", "{\"name\": }", "{\"name\": \"t\",}", "not json at all", "{\"a\": 1} trailing"}) {
     CAPTURE(bad);
     TempFile f(bad);
     const SceneError e = scene_error_of([&] { dca::core::load_scene(f.path.string()); });
@@ -192,11 +255,11 @@ TEST_CASE("load_scene: missing, empty, blank, malformed and non-object files", "
 }
 
 // NaN and infinity cannot be written in JSON; the closest input is a number too
-// large for a double. Regression test for a bug fixed in the engine (the text says how it was): nlohmann::json reports
-// "1e400" as json::out_of_range (error 406, "number overflow"), which is not a
-// json::parse_error, so it escapes both apply_override's and read_json_file's
-// catch clauses (core/scene_io/overrides.cpp, scene_json.cpp read_json_file) as an
-// untyped nlohmann exception instead of a SceneError.
+// large for a double. Regression test for a bug fixed in the engine (the text says how it was):
+// nlohmann::json reports "1e400" as json::out_of_range (error 406, "number overflow"), which is not
+// a json::parse_error, so it escapes both apply_override's and read_json_file's catch clauses
+// (core/scene_io/overrides.cpp, scene_json.cpp read_json_file) as an untyped nlohmann exception
+// instead of a SceneError.
 TEST_CASE("Scene input: a number beyond double range is a SceneError", "[scene][errors]") {
   SECTION("through an override") {
     json j = base_scene();
@@ -221,11 +284,11 @@ TEST_CASE("Scene input: a number beyond double range is a SceneError", "[scene][
 TEST_CASE("apply_override: sets nested values of any JSON type", "[scene][overrides]") {
   json j = base_scene();
   dca::core::apply_override(j, "forces.pair_force.alpha1=3e-4");
-  dca::core::apply_override(j, "name=droplet_b");               // not JSON: kept as a string
-  dca::core::apply_override(j, "time={\"dt\": 1e-7}");           // an object
+  dca::core::apply_override(j, "name=droplet_b");       // not JSON: kept as a string
+  dca::core::apply_override(j, "time={\"dt\": 1e-7}");  // an object
   dca::core::apply_override(j, "geometry.blocks=[{\"cells\": [2, 3]}]");  // an array
   dca::core::apply_override(j, "material={}");
-  dca::core::apply_override(j, "material.eta=0.013");            // into the object just made
+  dca::core::apply_override(j, "material.eta=0.013");  // into the object just made
   CHECK(j["forces"]["pair_force"]["alpha1"].get<double>() == 3e-4);
   CHECK(j["name"] == "droplet_b");
   CHECK(j["time"]["dt"].get<double>() == 1e-7);
@@ -243,16 +306,18 @@ TEST_CASE("apply_override: sets nested values of any JSON type", "[scene][overri
   json with_resolution = base_scene();
   with_resolution["resolution"] = {{"L0", 2.5e-5}};
   TempFile f(with_resolution.dump());
-  CHECK(dca::core::load_scene(f.path.string(), {"resolution.h_over_L0=2.5"}).resolution.h_over_L0 == 2.5);
-  const SceneError e = scene_error_of([&] { dca::core::load_scene(f.path.string(), {"resolution.h_over_L0=-1"}); });
+  CHECK(dca::core::load_scene(f.path.string(), {"resolution.h_over_L0=2.5"}).resolution.h_over_L0 ==
+        2.5);
+  const SceneError e =
+      scene_error_of([&] { dca::core::load_scene(f.path.string(), {"resolution.h_over_L0=-1"}); });
   CHECK(e.path() == "/resolution/h_over_L0");
 }
 
-// Regression test for a bug fixed in the engine (the text says how it was): scene_json.hpp documents apply_override
-// as "creating objects as needed", but core/scene_io/overrides.cpp descends with
-// node = &(*node)[part], which creates a JSON null, and the next iteration rejects
-// it with "override descends into a non-object". So an override cannot add a
-// section the file does not have, e.g. "probes.droplet.every=5".
+// Regression test for a bug fixed in the engine (the text says how it was): scene_json.hpp
+// documents apply_override as "creating objects as needed", but core/scene_io/overrides.cpp
+// descends with node = &(*node)[part], which creates a JSON null, and the next iteration rejects it
+// with "override descends into a non-object". So an override cannot add a section the file does not
+// have, e.g. "probes.droplet.every=5".
 TEST_CASE("apply_override: creates missing intermediate objects", "[scene][overrides]") {
   json j = base_scene();
   REQUIRE_FALSE(j.contains("probes"));
@@ -267,7 +332,7 @@ TEST_CASE("apply_override: rejects malformed assignments", "[scene][overrides]")
     const char* path;
   };
   const Bad cases[] = {
-      {"no_equals_sign", ""}, {"=5", ""}, {"a..b=1", ""}, {".a=1", ""},
+      {"no_equals_sign", ""},          {"=5", ""}, {"a..b=1", ""}, {".a=1", ""},
       {"name.first=1", "/name/first"},  // "name" is a string, not an object
   };
   for (const auto& c : cases) {
@@ -278,10 +343,10 @@ TEST_CASE("apply_override: rejects malformed assignments", "[scene][overrides]")
   }
 }
 
-// Regression test for a bug fixed in the engine (the text says how it was): overrides.cpp splits the key with
-// std::getline(ss, part, '.'), which yields no final empty part for a trailing
-// dot, so "material.eta.=0.01" is silently taken as "material.eta=0.01" instead of
-// failing with "override key ... has an empty part" like "a..b" and ".a" do.
+// Regression test for a bug fixed in the engine (the text says how it was): overrides.cpp splits
+// the key with std::getline(ss, part, '.'), which yields no final empty part for a trailing dot, so
+// "material.eta.=0.01" is silently taken as "material.eta=0.01" instead of failing with "override
+// key ... has an empty part" like "a..b" and ".a" do.
 TEST_CASE("apply_override: rejects a key with a trailing dot", "[scene][overrides]") {
   json j = base_scene();
   j["material"] = json::object();
@@ -290,7 +355,8 @@ TEST_CASE("apply_override: rejects a key with a trailing dot", "[scene][override
   CHECK(std::string(e.what()).find("empty part") != std::string::npos);
 }
 
-TEST_CASE("Simulation: a fixed dt above the CFL limit is rejected at /time/dt", "[scene][errors][cfl]") {
+TEST_CASE("Simulation: a fixed dt above the CFL limit is rejected at /time/dt",
+          "[scene][errors][cfl]") {
   // 12 x 12 block with pressure and viscosity at the Table 1 resolution: the sound
   // limit is 0.25 h / c = 6.25e-6 s (lattice at rest), the viscous h / c = 2.5e-5 s.
   json j = base_scene();
@@ -314,7 +380,8 @@ TEST_CASE("Simulation: a fixed dt above the CFL limit is rejected at /time/dt", 
 
 // Same root cause as "Simulation: dt_limits after construction include the force
 // limit" (test_eos_cfl.cpp): the constructor's check sees force = inf.
-TEST_CASE("Simulation: a fixed dt above only the force limit is rejected at /time/dt", "[scene][errors][cfl]") {
+TEST_CASE("Simulation: a fixed dt above only the force limit is rejected at /time/dt",
+          "[scene][errors][cfl]") {
   // 30 x 30 with the default Tartakovsky-Panchenko law: initial a_max ~ 3.2e5 m/s^2
   // gives a force limit 0.25 sqrt(h / a_max) ~ 3.8e-6 s, below the sound limit
   // 6.25e-6 s. dt = 5e-6 s lies between the two.

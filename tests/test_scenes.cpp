@@ -136,7 +136,8 @@ TEST_CASE("Scene files: every scene loads and runs one step", "[scene][smoke]") 
     bool finite = true;
     const auto& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
-      finite = finite && p.x[i].allFinite() && p.v[i].allFinite() && p.a[i].allFinite() && std::isfinite(p.rho[i]);
+      finite = finite && p.x[i].allFinite() && p.v[i].allFinite() && p.a[i].allFinite() &&
+               std::isfinite(p.rho[i]);
     CHECK(finite);
   }
 }
@@ -144,8 +145,9 @@ TEST_CASE("Scene files: every scene loads and runs one step", "[scene][smoke]") 
 TEST_CASE("Scene: the quick droplet runs one step with each pair law", "[scene][smoke]") {
   for (const char* law : {"tartakovsky_panchenko", "paper_potential", "liu_meakin_huang"}) {
     CAPTURE(law);
-    auto scene = dca::core::load_scene(std::string(DCA_SOURCE_DIR) + "/scenes/free_droplet_quick.json",
-                                       {std::string("forces.pair_force.law=") + law});
+    auto scene =
+        dca::core::load_scene(std::string(DCA_SOURCE_DIR) + "/scenes/free_droplet_quick.json",
+                              {std::string("forces.pair_force.law=") + law});
     scene.threads = 1;
     dca::core::Simulation<2> sim(scene);
     CHECK(sim.step());

@@ -22,8 +22,10 @@ double simpson(F&& g, double b) {
 double zero_virial_amplitude(double eps0, double eps, double rc, int dim) {
   const double i2e0 = 1.0 / (2 * eps0 * eps0), i2e = 1.0 / (2 * eps * eps);
   const double g0c = std::exp(-rc * rc * i2e0), gc = std::exp(-rc * rc * i2e);
-  const double rep = simpson([&](double r) { return std::pow(r, dim) * (std::exp(-r * r * i2e0) - g0c); }, rc);
-  const double att = simpson([&](double r) { return std::pow(r, dim) * (std::exp(-r * r * i2e) - gc); }, rc);
+  const double rep =
+      simpson([&](double r) { return std::pow(r, dim) * (std::exp(-r * r * i2e0) - g0c); }, rc);
+  const double att =
+      simpson([&](double r) { return std::pow(r, dim) * (std::exp(-r * r * i2e) - gc); }, rc);
   return att / rep;
 }
 
@@ -32,7 +34,8 @@ double mean_field_virial_per_alpha(const PairLaw& law, double L0) {
   return std::visit(
       [&](const auto& l) {
         if (l.range() <= 0.0) return 0.0;
-        return n * n / 4.0 * 2.0 * std::numbers::pi * simpson([&](double r) { return r * r * l.f(r); }, l.range());
+        return n * n / 4.0 * 2.0 * std::numbers::pi *
+               simpson([&](double r) { return r * r * l.f(r); }, l.range());
       },
       law);
 }

@@ -19,8 +19,8 @@ struct TaitEos {
   double pressure(double rho) const {
     const double ratio = rho / rho0;
     // chi = 7 is the common case; a multiply chain beats pow() in the step loop.
-    const double pw = (chi == 7.0) ? ratio * ratio * ratio * ratio * ratio * ratio * ratio
-                                   : std::pow(ratio, chi);
+    const double pw =
+        (chi == 7.0) ? ratio * ratio * ratio * ratio * ratio * ratio * ratio : std::pow(ratio, chi);
     const double p = stiffness() * (pw - 1.0);
     return p > p_floor ? p : p_floor;
   }

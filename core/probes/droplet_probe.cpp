@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -56,7 +56,8 @@ DropletMeasurement measure_droplet(const Particles<Dim>& p, double margin, doubl
   d.v_rms = std::sqrt(2.0 * d.kinetic_energy / mass);
 
   if constexpr (Dim == 2) {
-    const int nbins = std::clamp(static_cast<int>(2 * std::numbers::pi * d.radius / (1.5 * L0)), 16, 512);
+    const int nbins =
+        std::clamp(static_cast<int>(2 * std::numbers::pi * d.radius / (1.5 * L0)), 16, 512);
     std::vector<double> rmax(nbins, -1.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.phase[i] != Phase::liquid) continue;

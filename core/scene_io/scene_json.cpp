@@ -45,11 +45,14 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 void require_object(const json& j, const std::string& path) {
-  if (!j.is_object()) throw SceneError(path.empty() ? "/" : path, std::string("expected an object, got ") + j.type_name());
+  if (!j.is_object())
+    throw SceneError(path.empty() ? "/" : path,
+                     std::string("expected an object, got ") + j.type_name());
 }
 
 double number_at(const json& v, const std::string& path) {
-  if (!v.is_number()) throw SceneError(path, std::string("expected a number, got ") + v.type_name());
+  if (!v.is_number())
+    throw SceneError(path, std::string("expected a number, got ") + v.type_name());
   const double x = v.get<double>();
   if (!std::isfinite(x)) throw SceneError(path, "value is not finite");
   return x;
@@ -93,11 +96,13 @@ json params_to_json(const T& t) {
 void check_keys(const json& j, const std::string& path, const std::vector<std::string>& known) {
   require_object(j, path);
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (std::find(known.begin(), known.end(), it.key()) == known.end()) unknown_key(path, it.key(), known);
+    if (std::find(known.begin(), known.end(), it.key()) == known.end())
+      unknown_key(path, it.key(), known);
 }
 
 std::string string_at(const json& v, const std::string& path) {
-  if (!v.is_string()) throw SceneError(path, std::string("expected a string, got ") + v.type_name());
+  if (!v.is_string())
+    throw SceneError(path, std::string("expected a string, got ") + v.type_name());
   return v.get<std::string>();
 }
 
@@ -120,7 +125,8 @@ A array_at(const json& v, const std::string& path, int dim, bool integer, double
   return a;
 }
 
-const std::vector<std::string> kLawNames = {"tartakovsky_panchenko", "paper_potential", "liu_meakin_huang"};
+const std::vector<std::string> kLawNames = {"tartakovsky_panchenko", "paper_potential",
+                                            "liu_meakin_huang"};
 
 PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   require_object(j, path);
@@ -131,8 +137,9 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   json strengths = json::object(), own = json::object();
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (it.key() == "law") continue;
-    const bool is_strength = std::any_of(PairStrengthParams::kParams.begin(), PairStrengthParams::kParams.end(),
-                                         [&](const auto& s) { return s.name == it.key(); });
+    const bool is_strength =
+        std::any_of(PairStrengthParams::kParams.begin(), PairStrengthParams::kParams.end(),
+                    [&](const auto& s) { return s.name == it.key(); });
     (is_strength ? strengths : own)[it.key()] = it.value();
   }
   const auto st = parse_params<PairStrengthParams>(strengths, path);
@@ -144,16 +151,18 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   else if (law == "liu_meakin_huang")
     spec.law = parse_params<LiuMeakinHuang>(own, path, extra);
   else
-    throw SceneError(path + "/law", "unknown law '" + law +
-                                        "'; known: tartakovsky_panchenko, paper_potential, liu_meakin_huang");
+    throw SceneError(path + "/law",
+                     "unknown law '" + law +
+                         "'; known: tartakovsky_panchenko, paper_potential, liu_meakin_huang");
   return spec;
 }
 
 }  // namespace
 
 Scene parse_scene(const json& j) {
-  check_keys(j, "", {"name", "description", "dimension", "material", "resolution", "kernel", "density", "forces",
-                     "geometry", "time", "probes", "stop", "output", "threads"});
+  check_keys(j, "",
+             {"name", "description", "dimension", "material", "resolution", "kernel", "density",
+              "forces", "geometry", "time", "probes", "stop", "output", "threads"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
@@ -165,36 +174,47 @@ Scene parse_scene(const json& j) {
   }
   if (j.contains("threads")) {
     const double t = number_at(j["threads"], "/threads");
-    if (t < 0 || t > 1024 || std::floor(t) != t) throw SceneError("/threads", "allowed [0, 1024] (integer; 0 = default)");
+    if (t < 0 || t > 1024 || std::floor(t) != t)
+      throw SceneError("/threads", "allowed [0, 1024] (integer; 0 = default)");
     s.threads = static_cast<unsigned>(t);
   }
   if (j.contains("material")) s.material = parse_params<Material>(j["material"], "/material");
-  if (j.contains("resolution")) s.resolution = parse_params<Resolution>(j["resolution"], "/resolution");
+  if (j.contains("resolution"))
+    s.resolution = parse_params<Resolution>(j["resolution"], "/resolution");
   if (j.contains("kernel")) {
     s.kernel = parse_params<KernelSpec>(j["kernel"], "/kernel", {"type"});
-    if (j["kernel"].contains("type")) s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
+    if (j["kernel"].contains("type"))
+      s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
     if (s.kernel.type != "gaussian")
       throw SceneError("/kernel/type", "unknown kernel '" + s.kernel.type + "'; known: gaussian");
   }
   if (j.contains("density")) {
     const std::string d = string_at(j["density"], "/density");
-    if (d == "summation") s.density = DensityMethod::summation;
-    else if (d == "continuity") s.density = DensityMethod::continuity;
-    else throw SceneError("/density", "unknown density method '" + d + "'; known: summation, continuity");
+    if (d == "summation")
+      s.density = DensityMethod::summation;
+    else if (d == "continuity")
+      s.density = DensityMethod::continuity;
+    else
+      throw SceneError("/density",
+                       "unknown density method '" + d + "'; known: summation, continuity");
   }
-  if (!j.contains("forces")) throw SceneError("/forces", "required: the forces the scene uses, by name");
+  if (!j.contains("forces"))
+    throw SceneError("/forces", "required: the forces the scene uses, by name");
   {
     const json& f = j["forces"];
     check_keys(f, "/forces", {"pressure", "artificial_viscosity", "pair_force", "gravity"});
     s.forces.pressure = f.contains("pressure");
     if (s.forces.pressure) check_keys(f["pressure"], "/forces/pressure", {});
     if (f.contains("artificial_viscosity"))
-      s.forces.artificial_viscosity =
-          parse_params<MonaghanViscosity>(f["artificial_viscosity"], "/forces/artificial_viscosity");
-    if (f.contains("pair_force")) s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
-    if (f.contains("gravity")) s.forces.gravity = parse_params<Gravity>(f["gravity"], "/forces/gravity");
+      s.forces.artificial_viscosity = parse_params<MonaghanViscosity>(
+          f["artificial_viscosity"], "/forces/artificial_viscosity");
+    if (f.contains("pair_force"))
+      s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
+    if (f.contains("gravity"))
+      s.forces.gravity = parse_params<Gravity>(f["gravity"], "/forces/gravity");
   }
-  if (!j.contains("geometry")) throw SceneError("/geometry", "required: at least one particle block");
+  if (!j.contains("geometry"))
+    throw SceneError("/geometry", "required: at least one particle block");
   {
     const json& g = j["geometry"];
     check_keys(g, "/geometry", {"blocks", "domain_margin"});
@@ -212,20 +232,26 @@ Scene parse_scene(const json& j) {
       Block blk;
       if (b.contains("phase")) {
         const std::string ph = string_at(b["phase"], p + "/phase");
-        if (ph == "liquid") blk.phase = Phase::liquid;
-        else if (ph == "solid") blk.phase = Phase::solid;
-        else throw SceneError(p + "/phase", "unknown phase '" + ph + "'; known: liquid, solid");
+        if (ph == "liquid")
+          blk.phase = Phase::liquid;
+        else if (ph == "solid")
+          blk.phase = Phase::solid;
+        else
+          throw SceneError(p + "/phase", "unknown phase '" + ph + "'; known: liquid, solid");
       }
       if (!b.contains("cells")) throw SceneError(p + "/cells", "required: particles per axis");
       const auto cells = array_at<std::array<double, 2>>(b["cells"], p + "/cells", 2, true, 1, 1e5);
-      if (cells[0] * cells[1] > 5e7) throw SceneError(p + "/cells", "more than 5e7 particles in one block");
+      if (cells[0] * cells[1] > 5e7)
+        throw SceneError(p + "/cells", "more than 5e7 particles in one block");
       blk.cells = {static_cast<int>(cells[0]), static_cast<int>(cells[1]), 1};
       if (b.contains("origin")) {
-        const auto o = array_at<std::array<double, 2>>(b["origin"], p + "/origin", 2, false, -1e3, 1e3);
+        const auto o =
+            array_at<std::array<double, 2>>(b["origin"], p + "/origin", 2, false, -1e3, 1e3);
         blk.origin = {o[0], o[1], 0};
       }
       if (b.contains("velocity")) {
-        const auto v = array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
+        const auto v =
+            array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
         blk.velocity = {v[0], v[1], 0};
       }
       s.blocks.push_back(blk);
@@ -239,7 +265,8 @@ Scene parse_scene(const json& j) {
   }
   if (j.contains("stop")) {
     check_keys(j["stop"], "/stop", {"steady"});
-    if (j["stop"].contains("steady")) s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
+    if (j["stop"].contains("steady"))
+      s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
     if (s.steady && !s.droplet_probe)
       throw SceneError("/stop/steady", "needs a probe that measures gamma (/probes/droplet)");
   }
@@ -247,7 +274,8 @@ Scene parse_scene(const json& j) {
     check_keys(j["output"], "/output", {"vtk"});
     if (j["output"].contains("vtk")) {
       s.vtk = parse_params<VtkSpec>(j["output"]["vtk"], "/output/vtk", {"dir"});
-      if (j["output"]["vtk"].contains("dir")) s.vtk.dir = string_at(j["output"]["vtk"]["dir"], "/output/vtk/dir");
+      if (j["output"]["vtk"].contains("dir"))
+        s.vtk.dir = string_at(j["output"]["vtk"]["dir"], "/output/vtk/dir");
     }
   }
   return s;
@@ -259,7 +287,8 @@ json read_json_file(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string text = ss.str();
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw SceneError("", "'" + path + "' is empty");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw SceneError("", "'" + path + "' is empty");
   try {
     return json::parse(text);
   } catch (const json::exception& e) {
@@ -286,13 +315,15 @@ json scene_to_json(const Scene& s) {
   j["density"] = s.density == DensityMethod::summation ? "summation" : "continuity";
   json f = json::object();
   if (s.forces.pressure) f["pressure"] = json::object();
-  if (s.forces.artificial_viscosity) f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
+  if (s.forces.artificial_viscosity)
+    f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
   if (s.forces.pair_force) {
     const auto& pf = *s.forces.pair_force;
     json pj = std::visit(
         [](const auto& l) {
           using L = std::decay_t<decltype(l)>;
-          if constexpr (std::is_same_v<L, NoPairForce>) return json::object();
+          if constexpr (std::is_same_v<L, NoPairForce>)
+            return json::object();
           else {
             json o = params_to_json(l);
             o["law"] = L::kName;
