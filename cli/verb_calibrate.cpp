@@ -1,0 +1,106 @@
+// dca calibrate surface-tension: alpha1 -> gamma with the free droplet.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/progress.hpp"
+#include "cli/verbs.hpp"
+#include "core/scene_io/scene_json.hpp"
+#include "studies/surface_tension.hpp"
+
+using nlohmann::json;
+
+namespace dca::cli {
+int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
+                        const std::vector<std::string>& sets, std::optional<double> target,
+                        const std::string& out, const Common& c) {
+  dca::core::Scene scene = dca::core::load_scene(scene_path, sets);
+  if (c.threads) scene.threads = c.threads;
+  if (alpha1.empty()) alpha1 = dca::studies::paper_alpha1_values();
+  dca::cli::ProgressPrinter pp(!c.quiet);
+  dca::studies::CalibrationProgress prog;
+  prog.run_started = [&](std::size_t k, std::size_t n, double a) {
+    pp.done();
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[run %zu/%zu alpha1 = %.3g J] ", k + 1, n, a);
+    pp.set_prefix(buf);
+  };
+  prog.run_progress = std::ref(pp);
+  const auto res = dca::studies::calibrate_surface_tension(scene, alpha1, target, prog);
+  pp.done();
+  json pts = json::array();
+  for (const auto& p : res.points)
+    pts.push_back({{"alpha1", p.alpha1},
+                   {"gamma", std::isfinite(p.gamma) ? json(p.gamma) : json(nullptr)},
+                   {"gamma_std", p.gamma_std},
+                   {"radius", p.radius},
+                   {"pressure_bulk", p.pressure_bulk},
+                   {"shape_error", p.shape_error},
+                   {"steps", p.steps},
+                   {"t", p.t},
+                   {"wall_s", p.wall_s},
+                   {"termination", p.termination}});
+  json j = {{"scene", res.scene},
+            {"points", pts},
+            {"fit",
+             {{"slope", res.fit.slope},
+              {"intercept", res.fit.intercept},
+              {"r2", res.fit.r2},
+              {"slope_stderr", res.fit.slope_stderr},
+              {"intercept_stderr", res.fit.intercept_stderr}}},
+            {"wall_s", res.wall_s}};
+  if (target) {
+    j["target_gamma"] = *target;
+    j["alpha1_for_target"] = res.alpha1_for_target ? json(*res.alpha1_for_target) : json(nullptr);
+    j["alpha1_for_target_interp"] =
+        res.alpha1_for_target_interp ? json(*res.alpha1_for_target_interp) : json(nullptr);
+  }
+  if (!out.empty()) {
+    std::ofstream f(out);
+    if (!f) throw std::runtime_error("cannot write '" + out + "'");
+    if (out.size() > 4 && out.substr(out.size() - 4) == ".csv") {
+      f << "alpha1,gamma,gamma_std,radius,pressure_bulk,shape_error,steps,t,wall_s,termination\n";
+      for (const auto& p : res.points)
+        f << p.alpha1 << ',' << p.gamma << ',' << p.gamma_std << ',' << p.radius << ','
+          << p.pressure_bulk << ',' << p.shape_error << ',' << p.steps << ',' << p.t << ','
+          << p.wall_s << ',' << p.termination << '\n';
+    } else {
+      f << j.dump(2) << '\n';
+    }
+  }
+  if (c.json_out) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("surface-tension calibration (%s)\n", res.scene.c_str());
+  std::printf("%12s %12s %10s %10s %10s %8s %8s  %s\n", "alpha1 [J]", "gamma [N/m]", "+- [N/m]",
+              "R [mm]", "shape_err", "steps", "wall [s]", "termination");
+  for (const auto& p : res.points)
+    std::printf("%12.4g %12.5g %10.2g %10.4f %10.4f %8ld %8.1f  %s\n", p.alpha1, p.gamma,
+                p.gamma_std, p.radius * 1e3, p.shape_error, p.steps, p.wall_s,
+                p.termination.c_str());
+  std::printf(
+      "fit gamma = k alpha1 + b:  k = %.5g 1/m (+- %.2g)  b = %.5g N/m (+- %.2g)  R^2 = %.5f\n",
+      res.fit.slope, res.fit.slope_stderr, res.fit.intercept, res.fit.intercept_stderr, res.fit.r2);
+  if (target) {
+    if (res.alpha1_for_target)
+      std::printf("alpha1 for gamma = %.4g N/m: %.5g J (linear fit)\n", *target,
+                  *res.alpha1_for_target);
+    else
+      std::printf("alpha1 for gamma = %.4g N/m: none (flat fit)\n", *target);
+    if (res.alpha1_for_target_interp)
+      std::printf("alpha1 for gamma = %.4g N/m: %.5g J (between measured points)\n", *target,
+                  *res.alpha1_for_target_interp);
+    else
+      std::printf(
+          "alpha1 for gamma = %.4g N/m: target outside the measured gammas (or not monotone); "
+          "only the linear extrapolation above\n",
+          *target);
+  }
+  std::printf("total wall time %.1f s\n", res.wall_s);
+  return 0;
+}
+
+}  // namespace dca::cli

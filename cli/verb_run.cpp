@@ -1,0 +1,70 @@
+// dca run: one scene, its measured quantities, optionally every sample as CSV.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/progress.hpp"
+#include "cli/verbs.hpp"
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+
+using nlohmann::json;
+
+namespace dca::cli {
+namespace {
+
+void write_samples_csv(const std::string& path, const dca::core::RunResult& r) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  f.precision(10);
+  f << "t,step";
+  if (!r.samples.empty())
+    for (const auto& kv : r.samples.front().values) f << ',' << kv.first;
+  f << '\n';
+  for (const auto& s : r.samples) {
+    f << s.t << ',' << s.step;
+    for (const auto& kv : s.values) f << ',' << kv.second;
+    f << '\n';
+  }
+}
+
+}  // namespace
+
+int cmd_run(const std::string& path, const std::vector<std::string>& sets,
+            const std::string& samples_csv, const Common& c) {
+  dca::core::Scene scene = dca::core::load_scene(path, sets);
+  if (c.threads) scene.threads = c.threads;
+  dca::cli::ProgressPrinter pp(!c.quiet);
+  dca::core::Simulation<2> sim(scene);
+  const auto r = sim.run(std::ref(pp));
+  pp.done();
+  if (!samples_csv.empty()) write_samples_csv(samples_csv, r);
+  json j = {{"scene", scene.name},
+            {"termination", dca::core::to_string(r.reason)},
+            {"detail", r.detail},
+            {"steps", r.steps},
+            {"t", r.t},
+            {"wall_s", r.wall_s},
+            {"particles", r.particles},
+            {"neighbours_mean", r.neighbours_mean},
+            {"steps_per_s", r.steps / std::max(r.wall_s, 1e-9)}};
+  for (const auto& [k, v] : r.summary) j[k] = v;
+  if (c.json_out) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("%-22s %s\n", "scene", scene.name.c_str());
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == "scene" || (it.key() == "detail" && r.detail.empty())) continue;
+      if (it->is_number_float())
+        std::printf("%-22s %.6g\n", it.key().c_str(), it->get<double>());
+      else
+        std::printf("%-22s %s\n", it.key().c_str(),
+                    it->is_string() ? it->get<std::string>().c_str() : it->dump().c_str());
+    }
+  }
+  return dca::core::is_failure(r.reason) ? 2 : 0;
+}
+
+}  // namespace dca::cli

@@ -1,0 +1,24 @@
+// The dca verbs, one file each; main.cpp wires them to the command line.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dca::cli {
+
+struct Common {
+  bool json_out = false, quiet = false;
+  unsigned threads = 0;
+};
+
+int cmd_run(const std::string& path, const std::vector<std::string>& sets,
+            const std::string& samples_csv, const Common& c);
+int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
+                        const std::vector<std::string>& sets, std::optional<double> target,
+                        const std::string& out, const Common& c);
+int cmd_force_profile(const std::string& path, const std::vector<std::string>& sets,
+                      const Common& c);
+int cmd_params(const Common& c);
+
+}  // namespace dca::cli
