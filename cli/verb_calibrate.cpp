@@ -8,6 +8,7 @@
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "core/scene_io/scene_json.hpp"
+#include "core/version.hpp"
 #include "studies/surface_tension.hpp"
 
 using nlohmann::json;
@@ -51,6 +52,7 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
               {"slope_stderr", res.fit.slope_stderr},
               {"intercept_stderr", res.fit.intercept_stderr}}},
             {"wall_s", res.wall_s}};
+  j["engine"] = {{"version", dca::core::version()}, {"git_hash", dca::core::git_hash()}};
   if (target) {
     j["target_gamma"] = *target;
     j["alpha1_for_target"] = res.alpha1_for_target ? json(*res.alpha1_for_target) : json(nullptr);

@@ -9,6 +9,7 @@
 #include "cli/verbs.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
+#include "core/version.hpp"
 
 using nlohmann::json;
 
@@ -50,6 +51,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
             {"particles", r.particles},
             {"neighbours_mean", r.neighbours_mean},
             {"steps_per_s", r.steps / std::max(r.wall_s, 1e-9)}};
+  j["engine"] = {{"version", dca::core::version()}, {"git_hash", dca::core::git_hash()}};
   for (const auto& [k, v] : r.summary) j[k] = v;
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";

@@ -314,7 +314,8 @@ double Simulation<Dim>::neighbours_mean() {
   const double rc2 = kernel_.support() * kernel_.support();
   double total = 0;
   for (std::size_t i = 0; i < p_.size(); ++i)
-    cells_.for_each_neighbour(p_, i, [&](std::uint32_t, double r2) { total += (r2 < rc2); });
+    cells_.for_each_neighbour(p_, i,
+                              [&](std::uint32_t, double r2) { total += (r2 > 0.0 && r2 < rc2); });
   return total / static_cast<double>(p_.size());
 }
 

@@ -44,6 +44,7 @@ class Simulation {
   const Particles<Dim>& particles() const { return p_; }
   Particles<Dim>& particles() { return p_; }
   const Scene& scene() const { return scene_; }
+  // Mean number of other particles within the kernel cut-off (self excluded).
   double neighbours_mean();
 
   // Recomputes density, pressure and accelerations for the current positions
