@@ -52,6 +52,8 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
             {"neighbours_mean", r.neighbours_mean},
             {"steps_per_s", r.steps / std::max(r.wall_s, 1e-9)}};
   j["engine"] = {{"version", dca::core::version()}, {"git_hash", dca::core::git_hash()}};
+  j["warnings"] = r.warnings;
+  for (const auto& w : r.warnings) std::fprintf(stderr, "dca: warning: %s\n", w.c_str());
   for (const auto& [k, v] : r.summary) j[k] = v;
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";

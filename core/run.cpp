@@ -18,6 +18,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
 
   RunResult res;
   res.particles = p_.size();
+  res.warnings = warnings_;
   res.neighbours_mean = neighbours_mean();
   const SteadySpec steady_spec = scene_.steady.value_or(with_defaults<SteadySpec>());
   SteadySignal signal(steady_spec);

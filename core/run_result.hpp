@@ -11,7 +11,14 @@
 
 namespace dca::core {
 
-enum class Termination { time_limit, steady, step_limit, unstable_nan, escaped_domain };
+enum class Termination {
+  time_limit,
+  steady,
+  step_limit,
+  unstable_nan,
+  escaped_domain,
+  penetration
+};
 
 inline const char* to_string(Termination t) {
   switch (t) {
@@ -25,11 +32,14 @@ inline const char* to_string(Termination t) {
       return "unstable_nan";
     case Termination::escaped_domain:
       return "escaped_domain";
+    case Termination::penetration:
+      return "penetration";
   }
   return "unknown";
 }
 inline bool is_failure(Termination t) {
-  return t == Termination::unstable_nan || t == Termination::escaped_domain;
+  return t == Termination::unstable_nan || t == Termination::escaped_domain ||
+         t == Termination::penetration;
 }
 
 struct Sample {
@@ -52,7 +62,9 @@ struct RunResult {
   std::size_t particles = 0;
   double neighbours_mean = 0;
   std::vector<Sample> samples;
-  std::map<std::string, double> summary;  // e.g. gamma, radius, pressure_bulk, shape_error
+  std::map<std::string, double> summary;
+  std::vector<std::string> warnings;  // e.g. a wall thinner than the pair force's range  // e.g.
+                                      // gamma, radius, pressure_bulk, shape_error
 };
 
 struct Progress {

@@ -11,6 +11,7 @@
 #include "core/forces/artificial_viscosity.hpp"
 #include "core/forces/gravity.hpp"
 #include "core/forces/pair_force.hpp"
+#include "core/forces/wall_repulsion.hpp"
 #include "core/params.hpp"
 #include "core/types.hpp"
 
@@ -68,6 +69,7 @@ struct Forces {
   std::optional<MonaghanViscosity> artificial_viscosity;
   std::optional<PairForceSpec> pair_force;
   std::optional<Gravity> gravity;
+  std::optional<MonaghanKajtarWall> wall_repulsion;
 };
 
 // An axis-aligned block of particles on a square lattice of spacing L0;

@@ -20,6 +20,11 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi,
                  scene.material.p_floor};
   if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
+  if (scene.forces.wall_repulsion) {
+    MonaghanKajtarWall w = *scene.forces.wall_repulsion;
+    w.prepare(scene.material.sound_speed, scene.resolution.L0);
+    wall_ = w;
+  }
   if (scene.forces.pair_force) {
     law_ = scene.forces.pair_force->law;
     alpha_ = scene.forces.pair_force->strengths;
@@ -68,6 +73,25 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
 template <int Dim>
 void Simulation<Dim>::build_particles() {
   const double L0 = scene_.resolution.L0;
+  const double range = std::visit([](const auto& l) { return l.range(); }, law_);
+  for (const auto& b : scene_.blocks) {
+    if (b.phase != Phase::solid) continue;
+    SolidRegion reg;
+    for (int d = 0; d < Dim; ++d) {
+      reg.lo[d] = b.origin[d];
+      reg.hi[d] = b.origin[d] + b.cells[d] * L0;
+      reg.v[d] = b.velocity[d];
+    }
+    solids_.push_back(reg);
+    // A wall thinner than the pair force's range truncates the adhesion a liquid
+    // particle next to it feels (MODEL.md): legal, but worth a warning.
+    int thin = b.cells[0];
+    for (int d = 1; d < Dim; ++d) thin = std::min(thin, b.cells[d]);
+    if (thin * L0 < range * (1 - 1e-9))
+      warnings_.push_back("a solid block is " + std::to_string(thin) +
+                          " layers thick, thinner than the pair force's range (" +
+                          std::to_string(range / L0) + " L0): adhesion is truncated");
+  }
   const double mass = scene_.material.rho0 * std::pow(L0, Dim);
   for (const auto& b : scene_.blocks) {
     std::array<int, 3> n = b.cells;
@@ -150,17 +174,25 @@ void Simulation<Dim>::advance_density(double dt) {
   for (long i = 0; i < n; ++i) p_.rho[i] += dt * drho_[i];
 }
 
+// Solid particles read their pressure from their own summation density (liquid
+// and solid neighbours), floored at zero: a wall never pulls liquid through its
+// pressure. MODEL.md saw negative pressure in the wall suck liquid through it.
 template <int Dim>
 void Simulation<Dim>::compute_pressure() {
-  for (std::size_t i = 0; i < p_.size(); ++i) p_.p[i] = eos_.pressure(p_.rho[i]);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double pr = eos_.pressure(p_.rho[i]);
+    p_.p[i] = (p_.phase[i] == Phase::solid && pr < 0.0) ? 0.0 : pr;
+  }
 }
 
 template <int Dim>
-template <bool Pressure, class Law, class Viscosity>
-void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) {
+template <int PressureMode, class Law, class Viscosity, class WallForce>
+void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
+                                         const WallForce& wall) {
   const double rk2 = kernel_.support() * kernel_.support();
-  double rf2 = 0;
+  double rf2 = 0, rw2 = 0;
   if constexpr (Law::enabled) rf2 = law.range() * law.range();
+  if constexpr (WallForce::enabled) rw2 = wall.range() * wall.range();
   const double c = eos_.c, h = h_;
   const long n = static_cast<long>(p_.size());
 #pragma omp parallel for schedule(dynamic, 256) \
@@ -172,6 +204,10 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) 
     }
     const V xi = p_.x[i], vi = p_.v[i];
     const double rhoi = p_.rho[i], pri = p_.p[i] / (rhoi * rhoi), inv_mi = 1.0 / p_.m[i];
+    // Against a solid the liquid sees its own pressure mirrored, floored at zero:
+    // the wall pushes back but never pulls liquid in through a negative pressure
+    // (MODEL.md: mirroring the full negative pressure sucked liquid through).
+    const double pri_wall = 2.0 * std::max(p_.p[i], 0.0) / (rhoi * rhoi);
     const Phase phi = p_.phase[i];
     V acc = gravity_;
     cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
@@ -182,7 +218,13 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) 
         if (r2 < rk2) {
           const double gw = kernel_.dwdr_over_r(r2);
           double s = 0;
-          if constexpr (Pressure) s = PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
+          if constexpr (PressureMode == kPressureLiquid) {
+            s = PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
+          } else if constexpr (PressureMode == kPressureWithSolids) {
+            s = p_.phase[j] == Phase::solid
+                    ? pri_wall
+                    : PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
+          }
           if constexpr (Viscosity::enabled)
             s += visc.pi((vi - p_.v[j]).dot(dx), r2, h, c, 0.5 * (rhoi + p_.rho[j]));
           acc -= (p_.m[j] * s * gw) * dx;
@@ -193,6 +235,10 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) 
             acc += (alpha_.of(phi, p_.phase[j]) * law.f(r) * inv_mi / r) * dx;
           }
         }
+        if constexpr (WallForce::enabled) {
+          if (r2 < rw2 && p_.phase[j] == Phase::solid)
+            acc += wall.coefficient(r2, p_.m[i], p_.m[j]) * dx;
+        }
       }
     });
     p_.a[i] = acc;
@@ -202,13 +248,15 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc) 
 template <int Dim>
 void Simulation<Dim>::compute_accelerations() {
   std::visit(
-      [&](const auto& law, const auto& visc) {
-        if (scene_.forces.pressure)
-          accelerations_loop<true>(law, visc);
+      [&](const auto& law, const auto& visc, const auto& wall) {
+        if (!scene_.forces.pressure)
+          accelerations_loop<kPressureOff>(law, visc, wall);
+        else if (solids_.empty())
+          accelerations_loop<kPressureLiquid>(law, visc, wall);
         else
-          accelerations_loop<false>(law, visc);
+          accelerations_loop<kPressureWithSolids>(law, visc, wall);
       },
-      law_, visc_);
+      law_, visc_, wall_);
 }
 
 template <int Dim>
@@ -282,6 +330,23 @@ bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
     why = Termination::escaped_domain;
     detail = "a particle left the domain at step " + std::to_string(steps_);
     return false;
+  }
+  // Penetration: a liquid particle inside the extent of a solid block (its
+  // particles' cells), which moves with the block's prescribed velocity.
+  for (const auto& reg : solids_) {
+    const V shift = reg.v * t_;
+    for (long i = 0; i < n; ++i) {
+      if (p_.phase[i] != Phase::liquid) continue;
+      bool in = true;
+      for (int d = 0; d < Dim && in; ++d)
+        in = p_.x[i][d] > reg.lo[d] + shift[d] && p_.x[i][d] < reg.hi[d] + shift[d];
+      if (in) {
+        why = Termination::penetration;
+        detail = "liquid particle " + std::to_string(p_.id[i]) + " entered a solid at step " +
+                 std::to_string(steps_);
+        return false;
+      }
+    }
   }
   return true;
 }

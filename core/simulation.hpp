@@ -9,6 +9,7 @@
 #include "core/forces/artificial_viscosity.hpp"
 #include "core/forces/pair_force.hpp"
 #include "core/forces/tait_eos.hpp"
+#include "core/forces/wall_repulsion.hpp"
 #include "core/kernels.hpp"
 #include "core/particles.hpp"
 #include "core/probes/droplet_probe.hpp"
@@ -44,6 +45,7 @@ class Simulation {
   const Particles<Dim>& particles() const { return p_; }
   Particles<Dim>& particles() { return p_; }
   const Scene& scene() const { return scene_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // Mean number of other particles within the kernel cut-off (self excluded).
   double neighbours_mean();
 
@@ -55,13 +57,17 @@ class Simulation {
 
  private:
   using Visc = std::variant<NoViscosity, MonaghanViscosity>;
+  using Wall = std::variant<NoWallForce, MonaghanKajtarWall>;
   void build_particles();
   void compute_density();
   void compute_pressure();
   void advance_density(double dt);
   void compute_accelerations();
-  template <bool Pressure, class Law, class Viscosity>
-  void accelerations_loop(const Law& law, const Viscosity& visc);
+  // The pressure term's variant, fixed per run: off (tests), liquid only, or
+  // with solids (mirrored wall pressure), so scenes without walls pay nothing.
+  static constexpr int kPressureOff = 0, kPressureLiquid = 1, kPressureWithSolids = 2;
+  template <int PressureMode, class Law, class Viscosity, class WallForce>
+  void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall);
   void compute_virial_pressure();
   bool check_state(Termination& why, std::string& detail);
   void update_maxima();
@@ -74,6 +80,7 @@ class Simulation {
   PairLaw law_;
   PairStrengths alpha_;
   Visc visc_;
+  Wall wall_;
   V gravity_ = V::Zero();
   std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;
@@ -81,6 +88,11 @@ class Simulation {
   long steps_ = 0;
   double v_max_ = 0, a_max_ = 0;
   V domain_lo_, domain_hi_;
+  struct SolidRegion {
+    V lo, hi, v;
+  };
+  std::vector<SolidRegion> solids_;
+  std::vector<std::string> warnings_;
   Termination fail_reason_ = Termination::time_limit;
   std::string fail_detail_;
 };

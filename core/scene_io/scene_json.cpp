@@ -202,7 +202,8 @@ Scene parse_scene(const json& j) {
     throw SceneError("/forces", "required: the forces the scene uses, by name");
   {
     const json& f = j["forces"];
-    check_keys(f, "/forces", {"pressure", "artificial_viscosity", "pair_force", "gravity"});
+    check_keys(f, "/forces",
+               {"pressure", "artificial_viscosity", "pair_force", "gravity", "wall_repulsion"});
     s.forces.pressure = f.contains("pressure");
     if (s.forces.pressure) check_keys(f["pressure"], "/forces/pressure", {});
     if (f.contains("artificial_viscosity"))
@@ -212,6 +213,9 @@ Scene parse_scene(const json& j) {
       s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
     if (f.contains("gravity"))
       s.forces.gravity = parse_params<Gravity>(f["gravity"], "/forces/gravity");
+    if (f.contains("wall_repulsion"))
+      s.forces.wall_repulsion =
+          parse_params<MonaghanKajtarWall>(f["wall_repulsion"], "/forces/wall_repulsion");
   }
   if (!j.contains("geometry"))
     throw SceneError("/geometry", "required: at least one particle block");
@@ -336,6 +340,7 @@ json scene_to_json(const Scene& s) {
     f["pair_force"] = pj;
   }
   if (s.forces.gravity) f["gravity"] = params_to_json(*s.forces.gravity);
+  if (s.forces.wall_repulsion) f["wall_repulsion"] = params_to_json(*s.forces.wall_repulsion);
   j["forces"] = f;
   json blocks = json::array();
   for (const auto& b : s.blocks)
