@@ -54,6 +54,29 @@ int main(int argc, char** argv) {
   st->add_option("--out", out, "also write the points and fit to this file (.csv or .json)");
   add_common(st);
 
+  auto* ca = cal->add_subcommand("contact-angle",
+                                 "alpha2 -> static contact angle with the sessile droplet");
+  std::vector<double> alpha2;
+  std::optional<double> ca_alpha1, target_theta;
+  std::string ca_scene, alpha1_from, ca_out;
+  bool ca_quick = false;
+  ca->add_option("--scene", ca_scene, "sessile-droplet scene (default scenes/sessile_droplet.json)")
+      ->check(CLI::ExistingFile);
+  ca->add_flag("--quick", ca_quick, "small droplet (scenes/sessile_droplet_quick.json)");
+  ca->add_option("--alpha2", alpha2, "alpha2 values in J (default 0.3 ... 0.9 of alpha1)")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  ca->add_option("--alpha1", ca_alpha1, "alpha1 in J (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  ca->add_option("--alpha1-from", alpha1_from,
+                 "take alpha1 from a surface-tension calibration's --out JSON")
+      ->check(CLI::ExistingFile);
+  ca->add_option("--target-theta", target_theta, "report the alpha2 that gives this angle (deg)")
+      ->check(CLI::Range(0.0, 180.0));
+  ca->add_option("--set", sets, "override a scene value: key.path=value (repeatable)");
+  ca->add_option("--out", ca_out, "also write the points and fit to this JSON file");
+  add_common(ca);
+
   std::string fp_scene;
   auto* fpc = app.add_subcommand("force-profile",
                                  "tabulate a scene's pair force F(r) and its mean-field values");
@@ -72,6 +95,17 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return dca::cli::cmd_run(scene_path, sets, samples_csv, c);
+    if (*ca) {
+      if (ca_alpha1 && !alpha1_from.empty())
+        throw std::invalid_argument("--alpha1 and --alpha1-from exclude each other");
+      if (ca_scene.empty())
+        ca_scene = std::string(DCA_SOURCE_DIR) + (ca_quick ? "/scenes/sessile_droplet_quick.json"
+                                                           : "/scenes/sessile_droplet.json");
+      else if (ca_quick)
+        throw std::invalid_argument("--quick and --scene exclude each other");
+      return dca::cli::cmd_calibrate_theta(ca_scene, alpha2, ca_alpha1, alpha1_from, sets,
+                                           target_theta, ca_out, c);
+    }
     if (*fpc) return dca::cli::cmd_force_profile(fp_scene, sets, c);
     if (*prm) return dca::cli::cmd_params(c);
     if (*st) {

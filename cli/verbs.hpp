@@ -17,6 +17,10 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
 int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
                         const std::vector<std::string>& sets, std::optional<double> target,
                         const std::string& out, const Common& c);
+int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha2,
+                        std::optional<double> alpha1, const std::string& alpha1_from,
+                        const std::vector<std::string>& sets, std::optional<double> target,
+                        const std::string& out, const Common& c);
 int cmd_force_profile(const std::string& path, const std::vector<std::string>& sets,
                       const Common& c);
 int cmd_params(const Common& c);

@@ -2,7 +2,9 @@
 configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(dca_core
   forces/pair_force.cpp
+  probes/circle_fit.cpp
   probes/droplet_probe.cpp
+  probes/sessile_probe.cpp
   simulation.cpp
   run.cpp
   vtk_writer.cpp

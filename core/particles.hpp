@@ -20,6 +20,7 @@ struct Particles {
   std::vector<double> rho;        // summation density (kg/m^Dim)
   std::vector<double> p;          // EOS pressure (Pa)
   std::vector<double> p_vir;      // pair-force virial pressure (Pa), filled by probes on demand
+  std::vector<double> ksum;       // kernel sum sum_j (m_j/rho_j) W_ij, filled by probes on demand
   std::vector<Phase> phase;       // liquid or solid
   std::vector<std::uint32_t> id;  // original index, stable across sorts
 
@@ -36,6 +37,7 @@ struct Particles {
     f(rho);
     f(p);
     f(p_vir);
+    f(ksum);
     f(phase);
     f(id);
   }
@@ -49,6 +51,7 @@ struct Particles {
     rho.push_back(0.0);
     p.push_back(0.0);
     p_vir.push_back(0.0);
+    ksum.push_back(0.0);
     phase.push_back(ph);
     id.push_back(n);
   }
@@ -71,15 +74,16 @@ struct Particles {
   }
 
  private:
-  // Scratch buffers reused across sorts so the step loop does not allocate.
-  std::vector<V> s_vec_[3];
-  std::vector<double> s_dbl_[4];
+  // One scratch buffer per field type, reused across sorts so the step loop
+  // does not allocate: after the swap it holds the old buffer of the field just
+  // permuted, which has the right size for the next field of that type.
+  std::vector<V> s_vec_;
+  std::vector<double> s_dbl_;
   std::vector<Phase> s_phase_;
   std::vector<std::uint32_t> s_id_;
-  int vec_slot_ = 0, dbl_slot_ = 0;
 
-  std::vector<V>& scratch_for(std::vector<V>&) { return s_vec_[vec_slot_++ % 3]; }
-  std::vector<double>& scratch_for(std::vector<double>&) { return s_dbl_[dbl_slot_++ % 4]; }
+  std::vector<V>& scratch_for(std::vector<V>&) { return s_vec_; }
+  std::vector<double>& scratch_for(std::vector<double>&) { return s_dbl_; }
   std::vector<Phase>& scratch_for(std::vector<Phase>&) { return s_phase_; }
   std::vector<std::uint32_t>& scratch_for(std::vector<std::uint32_t>&) { return s_id_; }
 };

@@ -22,8 +22,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.neighbours_mean = neighbours_mean();
   const SteadySpec steady_spec = scene_.steady.value_or(with_defaults<SteadySpec>());
   SteadySignal signal(steady_spec);
-  const long probe_every =
-      scene_.droplet_probe ? static_cast<long>(scene_.droplet_probe->every) : 0;
+  const long probe_every = scene_.droplet_probe   ? static_cast<long>(scene_.droplet_probe->every)
+                           : scene_.sessile_probe ? static_cast<long>(scene_.sessile_probe->every)
+                                                  : 0;
 
   std::vector<std::pair<std::string, double>> frames;
   double next_frame = 0;
@@ -38,7 +39,32 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
         (std::filesystem::path(scene_.vtk.dir) / (scene_.name + ".vtk.series")).string(), frames);
     next_frame += scene_.vtk.every;
   };
+  auto probe_sessile = [&] {
+    const SessileMeasurement m = measure_sessile();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    Sample s{t_,
+             steps_,
+             {{"theta_left", m.left.ok ? m.left.theta_deg : nan},
+              {"theta_right", m.right.ok ? m.right.theta_deg : nan},
+              {"theta_mean", m.theta_mean},
+              {"rms_left", m.left.ok ? m.left.rms : nan},
+              {"rms_right", m.right.ok ? m.right.rms : nan},
+              {"x_contact_left", m.left.ok ? m.left.x_contact : nan},
+              {"x_contact_right", m.right.ok ? m.right.x_contact : nan},
+              {"foot_left", m.left.foot},
+              {"foot_right", m.right.foot},
+              {"n_left", static_cast<double>(m.left.n)},
+              {"n_right", static_cast<double>(m.right.n)},
+              {"y_wall", m.y_wall},
+              {"kinetic_energy", m.kinetic_energy},
+              {"v_rms", m.v_rms},
+              {"dt", dt_}}};
+    res.samples.push_back(std::move(s));
+    // A failed fit adds nothing: the steady test needs measured angles.
+    if (std::isfinite(m.theta_mean)) signal.add(t_, m.theta_mean, 0.0);
+  };
   auto probe = [&] {
+    if (scene_.sessile_probe) return probe_sessile();
     const DropletMeasurement d = measure_droplet();
     Sample s{t_,
              steps_,
@@ -96,7 +122,25 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   if (progress)
     progress({steps_, t_, scene_.time.t_max, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
 
-  if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
+  if (scene_.sessile_probe && !res.samples.empty() && !is_failure(res.reason)) {
+    const double t1 = res.samples.back().t, t0 = t1 - steady_spec.window;
+    auto mean_of = [&](const char* key) {
+      double s = 0;
+      int n = 0;
+      for (const auto& smp : res.samples) {
+        const double v = smp.get(key);
+        if (smp.t > t0 && std::isfinite(v)) s += v, ++n;
+      }
+      return n ? s / n : std::numeric_limits<double>::quiet_NaN();
+    };
+    const auto st = signal.stats(t0, t1);
+    for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
+                          "x_contact_right", "foot_left", "foot_right"})
+      res.summary[k] = mean_of(k);
+    res.summary["theta_s"] = st.n ? st.mean : std::numeric_limits<double>::quiet_NaN();
+    res.summary["theta_std"] = st.std;
+    res.summary["window_samples"] = st.n;
+  } else if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
     // Reported values are means over the last window (the signal oscillates);
     // the shape error is the largest in that window.
     const double t1 = res.samples.back().t, t0 = t1 - steady_spec.window;

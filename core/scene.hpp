@@ -13,6 +13,7 @@
 #include "core/forces/pair_force.hpp"
 #include "core/forces/wall_repulsion.hpp"
 #include "core/params.hpp"
+#include "core/probes/sessile_probe.hpp"
 #include "core/types.hpp"
 
 namespace dca::core {
@@ -150,6 +151,7 @@ struct Scene {
   std::vector<Block> blocks;
   TimeSpec time = with_defaults<TimeSpec>();
   std::optional<DropletProbeSpec> droplet_probe;
+  std::optional<SessileProbeSpec> sessile_probe;
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
   double domain_margin = 10.0;  // particles farther than this many extents escape

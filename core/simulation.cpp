@@ -393,6 +393,52 @@ DropletMeasurement Simulation<Dim>::measure_droplet() {
 }
 
 template <int Dim>
+void Simulation<Dim>::compute_kernel_sum() {
+  const double rc2 = kernel_.support() * kernel_.support();
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for schedule(static) \
+    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+  for (long i = 0; i < n; ++i) {
+    const V xi = p_.x[i];
+    double s = 0;
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+      for (std::uint32_t j = b; j < e; ++j) {
+        const double r2 = (xi - p_.x[j]).squaredNorm();
+        if (r2 < rc2) s += p_.m[j] / p_.rho[j] * kernel_.w(r2);
+      }
+    });
+    p_.ksum[i] = s;
+  }
+}
+
+template <int Dim>
+SessileMeasurement Simulation<Dim>::measure_sessile() {
+  if constexpr (Dim != 2) {
+    throw std::logic_error("the sessile probe is 2D");
+  } else {
+    compute_kernel_sum();
+    // The wall line: the top of the highest solid block below the liquid's centroid.
+    double yc = 0, mass = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.phase[i] == Phase::liquid) yc += p_.m[i] * p_.x[i][1], mass += p_.m[i];
+    yc /= mass;
+    double y_wall = -kInf;
+    for (const auto& reg : solids_) {
+      const double top = reg.hi[1] + reg.v[1] * t_;
+      if (top <= yc) y_wall = std::max(y_wall, top);
+    }
+    const SessileProbeSpec spec = scene_.sessile_probe.value_or(with_defaults<SessileProbeSpec>());
+    if (!std::isfinite(y_wall)) {
+      SessileMeasurement m;
+      m.left.error = m.right.error = "no solid below the liquid";
+      m.theta_mean = std::numeric_limits<double>::quiet_NaN();
+      return m;
+    }
+    return dca::core::measure_sessile(p_, spec, scene_.resolution.L0, y_wall);
+  }
+}
+
+template <int Dim>
 void Simulation<Dim>::write_vtk(const std::string& path) const {
   write_vtk_points<Dim>(p_, path);
 }

@@ -13,6 +13,7 @@
 #include "core/kernels.hpp"
 #include "core/particles.hpp"
 #include "core/probes/droplet_probe.hpp"
+#include "core/probes/sessile_probe.hpp"
 #include "core/run_result.hpp"
 #include "core/scene.hpp"
 
@@ -53,6 +54,7 @@ class Simulation {
   // (after a caller edited particles, e.g. in tests).
   void refresh();
   DropletMeasurement measure_droplet();
+  SessileMeasurement measure_sessile();
   void write_vtk(const std::string& path) const;
 
  private:
@@ -69,6 +71,7 @@ class Simulation {
   template <int PressureMode, class Law, class Viscosity, class WallForce>
   void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall);
   void compute_virial_pressure();
+  void compute_kernel_sum();
   bool check_state(Termination& why, std::string& detail);
   void update_maxima();
 

@@ -263,16 +263,21 @@ Scene parse_scene(const json& j) {
   }
   if (j.contains("time")) s.time = parse_params<TimeSpec>(j["time"], "/time");
   if (j.contains("probes")) {
-    check_keys(j["probes"], "/probes", {"droplet"});
+    check_keys(j["probes"], "/probes", {"droplet", "sessile"});
     if (j["probes"].contains("droplet"))
       s.droplet_probe = parse_params<DropletProbeSpec>(j["probes"]["droplet"], "/probes/droplet");
+    if (j["probes"].contains("sessile"))
+      s.sessile_probe = parse_params<SessileProbeSpec>(j["probes"]["sessile"], "/probes/sessile");
+    if (s.droplet_probe && s.sessile_probe)
+      throw SceneError("/probes", "a scene has one probe: droplet or sessile, not both");
   }
   if (j.contains("stop")) {
     check_keys(j["stop"], "/stop", {"steady"});
     if (j["stop"].contains("steady"))
       s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
-    if (s.steady && !s.droplet_probe)
-      throw SceneError("/stop/steady", "needs a probe that measures gamma (/probes/droplet)");
+    if (s.steady && !s.droplet_probe && !s.sessile_probe)
+      throw SceneError("/stop/steady",
+                       "needs a probe to watch (/probes/droplet: gamma, /probes/sessile: theta)");
   }
   if (j.contains("output")) {
     check_keys(j["output"], "/output", {"vtk"});
@@ -351,6 +356,7 @@ json scene_to_json(const Scene& s) {
   j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
   j["time"] = params_to_json(s.time);
   if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
+  if (s.sessile_probe) j["probes"]["sessile"] = params_to_json(*s.sessile_probe);
   if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
   j["output"]["vtk"] = params_to_json(s.vtk);
   j["output"]["vtk"]["dir"] = s.vtk.dir;

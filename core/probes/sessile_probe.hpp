@@ -1,0 +1,56 @@
+// Sessile-droplet contact angle (MODEL.md scene 2; Bao et al. Sec. 3.1, Fig. 4a).
+// Interface: liquid particles whose kernel sum sum_j (m_j/rho_j) W_ij, over liquid
+// and solid neighbours, is below surface_threshold (a free surface leaves part of
+// the kernel empty; next to a wall the solids fill it), and of those the
+// outermost in each angular bin about the drop's centroid, so the fit sees one
+// line of points. Liquid within exclude_layers L0 of the wall top is left out,
+// as the paper excludes the first three liquid layers. On each side a circle is
+// fitted (algebraic start, geometric least squares) to the interface points up
+// to fit_height above the excluded band; theta is the angle between the wall
+// line and the circle's tangent at their intersection, through the liquid.
+// A foot: liquid in the excluded band reaching more than 2 L0 beyond a fitted
+// contact point; its length is reported (it never enters the fit).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/params.hpp"
+#include "core/particles.hpp"
+
+namespace dca::core {
+
+struct SessileProbeSpec {
+  double every, surface_threshold, exclude_layers, fit_height_over_L0;
+  static constexpr std::array<ParamSpec<SessileProbeSpec>, 4> kParams{{
+      {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SessileProbeSpec::every},
+      {"surface_threshold", "-", 0.75, 0.0, 1.0, true, false,
+       "kernel sum below which a liquid particle is on the interface",
+       &SessileProbeSpec::surface_threshold},
+      {"exclude_layers", "L0", 3.0, 0.0, 20.0, false, false,
+       "liquid band above the wall left out of the fit", &SessileProbeSpec::exclude_layers},
+      {"fit_height_over_L0", "L0", 10.0, 1.0, 1000.0, false, false,
+       "height of the fitted interface above the excluded band",
+       &SessileProbeSpec::fit_height_over_L0},
+  }};
+};
+
+struct SessileSide {
+  bool ok = false;
+  double theta_deg = 0, x_contact = 0, rms = 0, foot = 0;
+  std::size_t n = 0;
+  std::string error;  // why the side could not be measured
+};
+
+struct SessileMeasurement {
+  SessileSide left, right;
+  double theta_mean = 0;  // mean of the measured sides
+  double y_wall = 0, kinetic_energy = 0, v_rms = 0;
+  std::size_t interface_points = 0;
+};
+
+// p.ksum must hold the kernel sums of the current state.
+SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec& spec, double L0,
+                                   double y_wall);
+
+}  // namespace dca::core

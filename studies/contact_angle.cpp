@@ -1,0 +1,85 @@
+#include "studies/contact_angle.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/simulation.hpp"
+
+namespace dca::studies {
+
+std::vector<double> default_alpha2_fractions() {
+  return {0.3, 0.45, 0.6, 0.7, 0.8, 0.9};
+}
+
+ContactAngleResult calibrate_contact_angle(const core::Scene& base,
+                                           const std::vector<double>& alpha2,
+                                           std::optional<double> target_theta_deg,
+                                           const CalibrationProgress& progress) {
+  if (alpha2.empty()) throw std::invalid_argument("alpha2: the list is empty");
+  for (double a : alpha2)
+    if (!(a >= 0) || !std::isfinite(a))
+      throw std::invalid_argument("alpha2: values must be finite and >= 0 J");
+  if (!base.forces.pair_force)
+    throw std::invalid_argument("the scene has no pair_force to calibrate");
+  if (!base.sessile_probe)
+    throw std::invalid_argument("the scene has no sessile probe (/probes/sessile)");
+  if (target_theta_deg && !(*target_theta_deg > 0 && *target_theta_deg < 180))
+    throw std::invalid_argument("target theta must be in (0, 180) degrees");
+
+  const auto start = std::chrono::steady_clock::now();
+  ContactAngleResult res;
+  res.scene = base.name;
+  res.alpha1 = base.forces.pair_force->strengths.alpha1;
+  res.target_theta = target_theta_deg;
+  std::vector<double> xs, ys;
+  for (std::size_t k = 0; k < alpha2.size(); ++k) {
+    if (progress.run_started) progress.run_started(k, alpha2.size(), alpha2[k]);
+    core::Scene s = base;
+    s.forces.pair_force->strengths.alpha2 = alpha2[k];
+    core::Simulation<2> sim(s);
+    const core::RunResult r = sim.run(progress.run_progress);
+    ContactAnglePoint p;
+    p.alpha2 = alpha2[k];
+    p.termination = core::to_string(r.reason);
+    p.steps = r.steps;
+    p.t = r.t;
+    p.wall_s = r.wall_s;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    auto get = [&](const char* key) { return r.summary.count(key) ? r.summary.at(key) : nan; };
+    p.theta_s = get("theta_s");
+    p.theta_std = get("theta_std");
+    p.theta_left = get("theta_left");
+    p.theta_right = get("theta_right");
+    p.rms_left = get("rms_left");
+    p.rms_right = get("rms_right");
+    p.foot_left = get("foot_left");
+    p.foot_right = get("foot_right");
+    if (!core::is_failure(r.reason) && std::isfinite(p.theta_s)) {
+      xs.push_back(p.alpha2);
+      ys.push_back(std::cos(p.theta_s * std::numbers::pi / 180.0));
+    }
+    res.points.push_back(p);
+  }
+  if (xs.size() < 2)
+    throw std::runtime_error("contact-angle calibration: fewer than two runs gave an angle");
+  res.fit = calibration::fit_linear(xs, ys);
+  if (target_theta_deg) {
+    const double target_cos = std::cos(*target_theta_deg * std::numbers::pi / 180.0);
+    res.alpha2_for_target = res.fit.invert(target_cos);
+    // cos(theta) rises with alpha2 for a wetting law, so interpolate on it.
+    std::vector<std::size_t> idx(xs.size());
+    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
+    std::vector<double> sx, sy;
+    for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
+    res.alpha2_for_target_interp = calibration::monotone_inverse(sx, sy, target_cos);
+  }
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+}  // namespace dca::studies
