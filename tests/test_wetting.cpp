@@ -1,0 +1,70 @@
+// Solid walls and the sessile droplet (issue "Wetting"): penetration is caught,
+// a wall holds liquid, and the static angle falls as the adhesion alpha2 grows.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "studies/contact_angle.hpp"
+
+using namespace dca::core;
+
+namespace {
+
+Scene sessile(std::vector<std::string> sets = {}) {
+  return load_scene(DCA_SOURCE_DIR "/scenes/sessile_droplet_quick.json", sets);
+}
+
+}  // namespace
+
+TEST_CASE("Penetration: a liquid particle inside a solid block stops the run", "[wetting]") {
+  // A liquid block overlapping the substrate: the first state check must name it.
+  Scene s =
+      sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[40,10]},"
+               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.0e-4],\"cells\":[8,8]}]",
+               "time.t_max=0.001"});
+  Simulation<2> sim(s);
+  const RunResult r = sim.run();
+  CHECK(r.reason == Termination::penetration);
+  CHECK(r.detail.find("entered a solid") != std::string::npos);
+  CHECK(r.steps <= 1);
+}
+
+TEST_CASE("Wall: a liquid slab resting on a wall stays out of it", "[wetting]") {
+  // 40 x 8 slab on a 10-layer wall, gravity and adhesion on, 3 ms (~500 steps):
+  // the wall force and the mirrored pressure must keep every particle out.
+  Scene s =
+      sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[60,10]},"
+               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.5e-4],\"cells\":[40,8]}]",
+               "time.t_max=0.003", "stop.steady.t_min=1"});
+  Simulation<2> sim(s);
+  const RunResult r = sim.run();
+  INFO(r.detail);
+  CHECK(r.reason == Termination::time_limit);
+  double y_min = 1;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().phase[i] == Phase::liquid) y_min = std::min(y_min, sim.particles().x[i][1]);
+  CHECK(y_min > 10 * s.resolution.L0);  // above the wall's top face (10 layers)
+}
+
+TEST_CASE("SessileDroplet: theta_s falls as alpha2 rises", "[wetting][physics]") {
+  // Bao et al. Fig. 4b: hydrophobic to hydrophilic with growing alpha2. Three
+  // well-separated values keep it CI-sized; measured (README) the quick drop
+  // spans 105 to 21 degrees over 0.3 ... 0.9 alpha1.
+  const Scene base = sessile();
+  const double a1 = base.forces.pair_force->strengths.alpha1;
+  const auto res =
+      dca::studies::calibrate_contact_angle(base, {0.3 * a1, 0.6 * a1, 0.9 * a1}, std::nullopt);
+  for (std::size_t k = 0; k < res.points.size(); ++k) {
+    const auto& p = res.points[k];
+    INFO("alpha2 " << p.alpha2 << " theta_s " << p.theta_s << " (" << p.theta_left << ", "
+                   << p.theta_right << ") " << p.termination);
+    REQUIRE(std::isfinite(p.theta_s));
+    if (k > 0)
+      CHECK(p.theta_s < res.points[k - 1].theta_s - 10.0);  // well beyond the 2-5 deg scatter
+  }
+  CHECK(res.points.front().theta_s > 90.0);  // 0.3 alpha1 is hydrophobic
+  CHECK(res.points.back().theta_s < 45.0);   // 0.9 alpha1 wets
+}
