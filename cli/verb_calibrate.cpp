@@ -15,6 +15,22 @@
 using nlohmann::json;
 
 namespace dca::cli {
+namespace {
+
+// "[run 3/7 alpha1 = 2.85e-4 J] step ..." on stderr for each run of a calibration.
+studies::CalibrationProgress calibration_progress(ProgressPrinter& pp, const char* param) {
+  studies::CalibrationProgress prog;
+  prog.run_started = [&pp, param](std::size_t k, std::size_t n, double a) {
+    pp.done();
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[run %zu/%zu %s = %.3g J] ", k + 1, n, param, a);
+    pp.set_prefix(buf);
+  };
+  prog.run_progress = std::ref(pp);
+  return prog;
+}
+
+}  // namespace
 int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
                         const std::vector<std::string>& sets, std::optional<double> target,
                         const std::string& out, const Common& c) {
@@ -22,14 +38,7 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
   if (c.threads) scene.threads = c.threads;
   if (alpha1.empty()) alpha1 = dca::studies::paper_alpha1_values();
   dca::cli::ProgressPrinter pp(!c.quiet);
-  dca::studies::CalibrationProgress prog;
-  prog.run_started = [&](std::size_t k, std::size_t n, double a) {
-    pp.done();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "[run %zu/%zu alpha1 = %.3g J] ", k + 1, n, a);
-    pp.set_prefix(buf);
-  };
-  prog.run_progress = std::ref(pp);
+  const auto prog = calibration_progress(pp, "alpha1");
   const auto res = dca::studies::calibrate_surface_tension(scene, alpha1, target, prog);
   pp.done();
   json pts = json::array();
@@ -106,9 +115,6 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
   return 0;
 }
 
-}  // namespace dca::cli
-
-namespace dca::cli {
 
 double alpha1_from_calibration(const std::string& path) {
   const json j = core::read_json_file(path);
@@ -132,14 +138,7 @@ int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha
   if (alpha2.empty())
     for (double f : studies::default_alpha2_fractions()) alpha2.push_back(f * a1);
   ProgressPrinter pp(!c.quiet);
-  studies::CalibrationProgress prog;
-  prog.run_started = [&](std::size_t k, std::size_t n, double a) {
-    pp.done();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "[run %zu/%zu alpha2 = %.3g J] ", k + 1, n, a);
-    pp.set_prefix(buf);
-  };
-  prog.run_progress = std::ref(pp);
+  const auto prog = calibration_progress(pp, "alpha2");
   const auto res = studies::calibrate_contact_angle(scene, alpha2, target, prog);
   pp.done();
   auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
