@@ -132,23 +132,31 @@ void Simulation<Dim>::update_maxima() {
   a_max_ = std::sqrt(amax2);
 }
 
+// out_i = sum_j weight(j) W_ij over all particles: the one kernel-sum loop behind
+// the summation density (weight m_j) and the kernel-sum interface test (m_j / rho_j).
 template <int Dim>
-void Simulation<Dim>::compute_density() {
+template <class Weight>
+void Simulation<Dim>::kernel_sum(Weight weight, std::vector<double>& out) {
   const double rc2 = kernel_.support() * kernel_.support();
   const long n = static_cast<long>(p_.size());
 #pragma omp parallel for schedule(static) \
     num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i];
-    double rho = 0;
+    double sum = 0;
     cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t j = b; j < e; ++j) {
         const double r2 = (xi - p_.x[j]).squaredNorm();
-        if (r2 < rc2) rho += p_.m[j] * kernel_.w(r2);
+        if (r2 < rc2) sum += weight(j) * kernel_.w(r2);
       }
     });
-    p_.rho[i] = rho;
+    out[i] = sum;
   }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_density() {
+  kernel_sum([&](std::uint32_t j) { return p_.m[j]; }, p_.rho);
 }
 
 template <int Dim>
@@ -394,21 +402,7 @@ DropletMeasurement Simulation<Dim>::measure_droplet() {
 
 template <int Dim>
 void Simulation<Dim>::compute_kernel_sum() {
-  const double rc2 = kernel_.support() * kernel_.support();
-  const long n = static_cast<long>(p_.size());
-#pragma omp parallel for schedule(static) \
-    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
-  for (long i = 0; i < n; ++i) {
-    const V xi = p_.x[i];
-    double s = 0;
-    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t j = b; j < e; ++j) {
-        const double r2 = (xi - p_.x[j]).squaredNorm();
-        if (r2 < rc2) s += p_.m[j] / p_.rho[j] * kernel_.w(r2);
-      }
-    });
-    p_.ksum[i] = s;
-  }
+  kernel_sum([&](std::uint32_t j) { return p_.m[j] / p_.rho[j]; }, p_.ksum);
 }
 
 template <int Dim>

@@ -72,6 +72,8 @@ class Simulation {
   void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall);
   void compute_virial_pressure();
   void compute_kernel_sum();
+  template <class Weight>
+  void kernel_sum(Weight weight, std::vector<double>& out);
   bool check_state(Termination& why, std::string& detail);
   void update_maxima();
 
