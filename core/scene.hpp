@@ -65,8 +65,18 @@ struct PairStrengthParams {  // alpha1/alpha2 declared once for every law
   }};
 };
 
+// How the pressure term treats a liquid-solid pair. symmetric (default): Eq. 9
+// with the solid particle's own summation pressure, floored at zero so that a
+// wall's density deficit never sucks liquid in; the pair term is then the same
+// antisymmetric form as between liquids and the drop comes to rest. mirror: the
+// liquid's own pressure, floored at zero, stands in for the wall's,
+// 2 max(P_i,0)/rho_i^2; measured to keep particles near the wall agitated
+// (v_rms ~0.1 m/s on the quick sessile drop, against ~1e-4 m/s symmetric).
+enum class WallPressure { symmetric, mirror };
+
 struct Forces {
   bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests
+  WallPressure wall_pressure = WallPressure::symmetric;
   std::optional<MonaghanViscosity> artificial_viscosity;
   std::optional<PairForceSpec> pair_force;
   std::optional<Gravity> gravity;

@@ -259,7 +259,7 @@ void Simulation<Dim>::compute_accelerations() {
       [&](const auto& law, const auto& visc, const auto& wall) {
         if (!scene_.forces.pressure)
           accelerations_loop<kPressureOff>(law, visc, wall);
-        else if (solids_.empty())
+        else if (solids_.empty() || scene_.forces.wall_pressure == WallPressure::symmetric)
           accelerations_loop<kPressureLiquid>(law, visc, wall);
         else
           accelerations_loop<kPressureWithSolids>(law, visc, wall);

@@ -34,19 +34,24 @@ TEST_CASE("Penetration: a liquid particle inside a solid block stops the run", "
 
 TEST_CASE("Wall: a liquid slab resting on a wall stays out of it", "[wetting]") {
   // 40 x 8 slab on a 10-layer wall, gravity and adhesion on, 3 ms (~500 steps):
-  // the wall force and the mirrored pressure must keep every particle out.
-  Scene s =
-      sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[60,10]},"
-               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.5e-4],\"cells\":[40,8]}]",
-               "time.t_max=0.003", "stop.steady.t_min=1"});
+  // the wall force and the floored wall pressure must keep every particle out.
+  // The wall (100 cells) is wide enough that the spreading slab stays on top.
+  Scene s = sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[100,10]},"
+                     "{\"phase\":\"liquid\",\"origin\":[7.5e-4,2.5e-4],\"cells\":[40,8]}]",
+                     "time.t_max=0.003", "stop.steady.t_min=1"});
   Simulation<2> sim(s);
   const RunResult r = sim.run();
   INFO(r.detail);
   CHECK(r.reason == Termination::time_limit);
-  double y_min = 1;
-  for (std::size_t i = 0; i < sim.particles().size(); ++i)
-    if (sim.particles().phase[i] == Phase::liquid) y_min = std::min(y_min, sim.particles().x[i][1]);
-  CHECK(y_min > 10 * s.resolution.L0);  // above the wall's top face (10 layers)
+  // Independent of the engine's own detector: no liquid inside the wall's extent.
+  const double L0 = s.resolution.L0;
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    const auto& x = sim.particles().x[i];
+    if (sim.particles().phase[i] == Phase::liquid && x[0] > 0 && x[0] < 100 * L0 && x[1] < 10 * L0)
+      ++inside;
+  }
+  CHECK(inside == 0);
 }
 
 TEST_CASE("SessileDroplet: theta_s falls as alpha2 rises", "[wetting][physics]") {
@@ -67,4 +72,16 @@ TEST_CASE("SessileDroplet: theta_s falls as alpha2 rises", "[wetting][physics]")
   }
   CHECK(res.points.front().theta_s > 90.0);  // 0.3 alpha1 is hydrophobic
   CHECK(res.points.back().theta_s < 45.0);   // 0.9 alpha1 wets
+}
+
+TEST_CASE("SessileDroplet: a droplet on a substrate settles", "[wetting][physics]") {
+  // With the symmetric wall pressure the quick drop comes to rest: measured
+  // v_rms ~1e-4 m/s after 15 ms (the mirrored-pressure variant stays at ~0.1 m/s,
+  // the capillary speed scale is ~1 m/s). 5e-3 m/s is a settled drop.
+  Scene s = sessile({"time.t_max=0.015", "stop.steady.t_min=1"});
+  const RunResult r = Simulation<2>(s).run();
+  REQUIRE(r.reason == Termination::time_limit);
+  REQUIRE(!r.samples.empty());
+  CHECK(r.samples.back().get("v_rms") < 5e-3);
+  CHECK(r.summary.at("theta_std") < 2.0);  // degrees, over the last window
 }

@@ -205,7 +205,19 @@ Scene parse_scene(const json& j) {
     check_keys(f, "/forces",
                {"pressure", "artificial_viscosity", "pair_force", "gravity", "wall_repulsion"});
     s.forces.pressure = f.contains("pressure");
-    if (s.forces.pressure) check_keys(f["pressure"], "/forces/pressure", {});
+    if (s.forces.pressure) {
+      check_keys(f["pressure"], "/forces/pressure", {"wall"});
+      if (f["pressure"].contains("wall")) {
+        const std::string w = string_at(f["pressure"]["wall"], "/forces/pressure/wall");
+        if (w == "mirror")
+          s.forces.wall_pressure = WallPressure::mirror;
+        else if (w == "symmetric")
+          s.forces.wall_pressure = WallPressure::symmetric;
+        else
+          throw SceneError("/forces/pressure/wall",
+                           "unknown mode '" + w + "'; known: mirror, symmetric");
+      }
+    }
     if (f.contains("artificial_viscosity"))
       s.forces.artificial_viscosity = parse_params<MonaghanViscosity>(
           f["artificial_viscosity"], "/forces/artificial_viscosity");
@@ -323,7 +335,9 @@ json scene_to_json(const Scene& s) {
   j["kernel"]["type"] = s.kernel.type;
   j["density"] = s.density == DensityMethod::summation ? "summation" : "continuity";
   json f = json::object();
-  if (s.forces.pressure) f["pressure"] = json::object();
+  if (s.forces.pressure)
+    f["pressure"] = {
+        {"wall", s.forces.wall_pressure == WallPressure::mirror ? "mirror" : "symmetric"}};
   if (s.forces.artificial_viscosity)
     f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
   if (s.forces.pair_force) {
