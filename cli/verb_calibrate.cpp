@@ -115,7 +115,6 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
   return 0;
 }
 
-
 double alpha1_from_calibration(const std::string& path) {
   const json j = core::read_json_file(path);
   for (const char* key : {"alpha1_for_target_interp", "alpha1_for_target"})

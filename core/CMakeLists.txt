@@ -6,6 +6,7 @@ add_library(dca_core
   probes/droplet_probe.cpp
   probes/sessile_probe.cpp
   simulation.cpp
+  simulation_probes.cpp
   run.cpp
   vtk_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)

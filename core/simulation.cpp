@@ -8,7 +8,6 @@
 
 #include "core/errors.hpp"
 #include "core/forces/pressure_gradient.hpp"
-#include "core/vtk_writer.hpp"
 
 namespace dca::core {
 
@@ -268,37 +267,6 @@ void Simulation<Dim>::compute_accelerations() {
 }
 
 template <int Dim>
-void Simulation<Dim>::compute_virial_pressure() {
-  std::visit(
-      [&](const auto& law) {
-        using Law = std::decay_t<decltype(law)>;
-        const long n = static_cast<long>(p_.size());
-        if constexpr (!Law::enabled) {
-          for (long i = 0; i < n; ++i) p_.p_vir[i] = 0;
-        } else {
-          const double rf2 = law.range() * law.range();
-#pragma omp parallel for schedule(static) \
-    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
-          for (long i = 0; i < n; ++i) {
-            const V xi = p_.x[i];
-            double w = 0;
-            cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
-              for (std::uint32_t j = b; j < e; ++j) {
-                const double r2 = (xi - p_.x[j]).squaredNorm();
-                if (r2 == 0.0 || r2 >= rf2) continue;
-                const double r = std::sqrt(r2);
-                w += alpha_.of(p_.phase[i], p_.phase[j]) * law.f(r) * r;
-              }
-            });
-            // Virial: P = n / (2 Dim) sum_j r_ij F_ij, n = rho_i / m_i.
-            p_.p_vir[i] = p_.rho[i] / p_.m[i] / (2.0 * Dim) * w;
-          }
-        }
-      },
-      law_);
-}
-
-template <int Dim>
 TimeStepLimits Simulation<Dim>::dt_limits() const {
   const auto& ts = scene_.time;
   TimeStepLimits lim;
@@ -383,58 +351,8 @@ bool Simulation<Dim>::step() {
 }
 
 template <int Dim>
-double Simulation<Dim>::neighbours_mean() {
-  const double rc2 = kernel_.support() * kernel_.support();
-  double total = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    cells_.for_each_neighbour(p_, i,
-                              [&](std::uint32_t, double r2) { total += (r2 > 0.0 && r2 < rc2); });
-  return total / static_cast<double>(p_.size());
-}
-
-template <int Dim>
-DropletMeasurement Simulation<Dim>::measure_droplet() {
-  compute_virial_pressure();
-  const double margin =
-      scene_.droplet_probe ? scene_.droplet_probe->bulk_margin_over_h * h_ : 3 * h_;
-  return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
-}
-
-template <int Dim>
 void Simulation<Dim>::compute_kernel_sum() {
   kernel_sum([&](std::uint32_t j) { return p_.m[j] / p_.rho[j]; }, p_.ksum);
-}
-
-template <int Dim>
-SessileMeasurement Simulation<Dim>::measure_sessile() {
-  if constexpr (Dim != 2) {
-    throw std::logic_error("the sessile probe is 2D");
-  } else {
-    compute_kernel_sum();
-    // The wall line: the top of the highest solid block below the liquid's centroid.
-    double yc = 0, mass = 0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      if (p_.phase[i] == Phase::liquid) yc += p_.m[i] * p_.x[i][1], mass += p_.m[i];
-    yc /= mass;
-    double y_wall = -kInf;
-    for (const auto& reg : solids_) {
-      const double top = reg.hi[1] + reg.v[1] * t_;
-      if (top <= yc) y_wall = std::max(y_wall, top);
-    }
-    const SessileProbeSpec spec = scene_.sessile_probe.value_or(with_defaults<SessileProbeSpec>());
-    if (!std::isfinite(y_wall)) {
-      SessileMeasurement m;
-      m.left.error = m.right.error = "no solid below the liquid";
-      m.theta_mean = std::numeric_limits<double>::quiet_NaN();
-      return m;
-    }
-    return dca::core::measure_sessile(p_, spec, scene_.resolution.L0, y_wall);
-  }
-}
-
-template <int Dim>
-void Simulation<Dim>::write_vtk(const std::string& path) const {
-  write_vtk_points<Dim>(p_, path);
 }
 
 template class Simulation<2>;

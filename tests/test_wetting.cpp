@@ -36,9 +36,10 @@ TEST_CASE("Wall: a liquid slab resting on a wall stays out of it", "[wetting]") 
   // 40 x 8 slab on a 10-layer wall, gravity and adhesion on, 3 ms (~500 steps):
   // the wall force and the floored wall pressure must keep every particle out.
   // The wall (100 cells) is wide enough that the spreading slab stays on top.
-  Scene s = sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[100,10]},"
-                     "{\"phase\":\"liquid\",\"origin\":[7.5e-4,2.5e-4],\"cells\":[40,8]}]",
-                     "time.t_max=0.003", "stop.steady.t_min=1"});
+  Scene s =
+      sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[100,10]},"
+               "{\"phase\":\"liquid\",\"origin\":[7.5e-4,2.5e-4],\"cells\":[40,8]}]",
+               "time.t_max=0.003", "stop.steady.t_min=1"});
   Simulation<2> sim(s);
   const RunResult r = sim.run();
   INFO(r.detail);
