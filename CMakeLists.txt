@@ -23,14 +23,6 @@ endif()
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The git hash goes into every run record so results can be traced to code.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DCA_GIT_HASH
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DCA_GIT_HASH)
-  set(DCA_GIT_HASH "unknown")
-endif()
-
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)

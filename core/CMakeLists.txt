@@ -1,5 +1,12 @@
 # core: the SPH engine. Links Eigen and OpenMP only, so it can be embedded anywhere.
-configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+# The git hash is read at build time (not only at configure), so every run
+# record names the code that produced it; "-dirty" marks uncommitted changes.
+add_custom_target(dca_version_file
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in
+          -DDST=${CMAKE_CURRENT_BINARY_DIR}/version.cpp -DVERSION=${PROJECT_VERSION}
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DREPO=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 add_library(dca_core
   forces/pair_force.cpp
   probes/circle_fit.cpp
@@ -10,6 +17,7 @@ add_library(dca_core
   run.cpp
   vtk_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_dependencies(dca_core dca_version_file)
 target_include_directories(dca_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dca_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
