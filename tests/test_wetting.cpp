@@ -86,3 +86,23 @@ TEST_CASE("SessileDroplet: a droplet on a substrate settles", "[wetting][physics
   CHECK(r.samples.back().get("v_rms") < 5e-3);
   CHECK(r.summary.at("theta_std") < 2.0);  // degrees, over the last window
 }
+
+TEST_CASE("Solids: a moving solid block follows its prescribed velocity", "[wetting]") {
+  // The tube's substrate moves at a set speed whatever the liquid does: after
+  // N steps every solid particle has moved by v t exactly (to round-off), and
+  // the penetration test follows the moving block.
+  Scene s =
+      sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[40,10],\"velocity\":[0.0,0.01]},"
+               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.5e-4],\"cells\":[16,8]}]",
+               "time.t_max=1"});
+  Simulation<2> sim(s);
+  std::vector<double> y0(sim.particles().size());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    y0[sim.particles().id[i]] = sim.particles().x[i][1];
+  for (int k = 0; k < 100; ++k) REQUIRE(sim.step());
+  const double shift = 0.01 * sim.time();
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().phase[i] == Phase::solid)
+      REQUIRE(sim.particles().x[i][1] - y0[sim.particles().id[i]] == Approx(shift).epsilon(1e-9));
+  CHECK(shift > 0);
+}
