@@ -122,8 +122,11 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   if (progress)
     progress({steps_, t_, scene_.time.t_max, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
 
-  if (scene_.sessile_probe && !res.samples.empty() && !is_failure(res.reason)) {
+  if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
+    // Reported values are means over the last window (the signals oscillate);
+    // a droplet's shape error is the largest in that window.
     const double t1 = res.samples.back().t, t0 = t1 - steady_spec.window;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     auto mean_of = [&](const char* key) {
       double s = 0;
       int n = 0;
@@ -131,34 +134,22 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
         const double v = smp.get(key);
         if (smp.t > t0 && std::isfinite(v)) s += v, ++n;
       }
-      return n ? s / n : std::numeric_limits<double>::quiet_NaN();
+      return n ? s / n : nan;
     };
     const auto st = signal.stats(t0, t1);
-    for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
-                          "x_contact_right", "foot_left", "foot_right"})
-      res.summary[k] = mean_of(k);
-    res.summary["theta_s"] = st.n ? st.mean : std::numeric_limits<double>::quiet_NaN();
-    res.summary["theta_std"] = st.std;
     res.summary["window_samples"] = st.n;
-  } else if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
-    // Reported values are means over the last window (the signal oscillates);
-    // the shape error is the largest in that window.
-    const double t1 = res.samples.back().t, t0 = t1 - steady_spec.window;
-    auto mean_of = [&](const char* key) {
-      double s = 0;
-      int n = 0;
-      for (const auto& smp : res.samples)
-        if (smp.t > t0) s += smp.get(key), ++n;
-      return n ? s / n : std::numeric_limits<double>::quiet_NaN();
-    };
-    const auto st = signal.stats(t0, t1);
-    res.summary["gamma"] = st.mean;
-    res.summary["gamma_std"] = st.std;
-    res.summary["shape_error"] = st.shape_max;
-    res.summary["radius"] = mean_of("radius");
-    res.summary["pressure_bulk"] = mean_of("pressure_bulk");
-    res.summary["rho_bulk"] = mean_of("rho_bulk");
-    res.summary["window_samples"] = st.n;
+    if (scene_.sessile_probe) {
+      for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
+                            "x_contact_right", "foot_left", "foot_right"})
+        res.summary[k] = mean_of(k);
+      res.summary["theta_s"] = st.n ? st.mean : nan;
+      res.summary["theta_std"] = st.std;
+    } else {
+      res.summary["gamma"] = st.mean;
+      res.summary["gamma_std"] = st.std;
+      res.summary["shape_error"] = st.shape_max;
+      for (const char* k : {"radius", "pressure_bulk", "rho_bulk"}) res.summary[k] = mean_of(k);
+    }
   }
   return res;
 }
