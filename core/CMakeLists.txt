@@ -12,6 +12,8 @@ add_library(dca_core
   probes/circle_fit.cpp
   probes/droplet_probe.cpp
   probes/sessile_probe.cpp
+  probes/slip_probe.cpp
+  probes/tube_probe.cpp
   simulation.cpp
   simulation_probes.cpp
   run.cpp

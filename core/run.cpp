@@ -1,10 +1,12 @@
 // The run loop: steps, probes at their cadence, stop rules, VTK frames, progress.
 #include <chrono>
+#include <deque>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 
 #include "core/simulation.hpp"
+#include "core/stats.hpp"
 #include "core/stop_rules.hpp"
 #include "core/vtk_writer.hpp"
 
@@ -24,7 +26,11 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   SteadySignal signal(steady_spec);
   const long probe_every = scene_.droplet_probe   ? static_cast<long>(scene_.droplet_probe->every)
                            : scene_.sessile_probe ? static_cast<long>(scene_.sessile_probe->every)
+                           : scene_.slip_probe    ? static_cast<long>(scene_.slip_probe->every)
+                           : scene_.tube_probe    ? static_cast<long>(scene_.tube_probe->every)
                                                   : 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double t_stop = t_end();
 
   std::vector<std::pair<std::string, double>> frames;
   double next_frame = 0;
@@ -63,8 +69,88 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     // A failed fit adds nothing: the steady test needs measured angles.
     if (std::isfinite(m.theta_mean)) signal.add(t_, m.theta_mean, 0.0);
   };
+  auto probe_slip = [&] {
+    const SlipMeasurement m = measure_slip();
+    res.samples.push_back({t_,
+                           steps_,
+                           {{"slip_mean", m.ok ? m.slip_mean : nan},
+                            {"slip_bottom", m.ok ? m.slip_bottom : nan},
+                            {"slip_top", m.ok ? m.slip_top : nan},
+                            {"shear_rate", m.ok ? m.shear_rate : nan},
+                            {"u_mid", m.ok ? m.u_mid : nan},
+                            {"u_first_bottom", m.u_first_bottom},
+                            {"u_first_top", m.u_first_top},
+                            {"n", static_cast<double>(m.n)},
+                            {"dt", dt_}}});
+    if (m.ok) signal.add(t_, m.slip_mean, 0.0);
+  };
+  // Tube: the contact-line speed on each wall is the least-squares slope of its
+  // height over the samples of the last speed_window; "stable" per TubeProbeSpec.
+  const TubeProbeSpec tube_spec = scene_.tube_probe.value_or(with_defaults<TubeProbeSpec>());
+  const double v_sub = scene_.substrate ? scene_.substrate->speed : 0.0;
+  const double settle = scene_.substrate ? scene_.substrate->settle : 0.0;
+  std::vector<double> th, tl, tr, cav, vtv;  // kept samples
+  struct Contact {
+    double t, yl, yr;
+  };
+  std::deque<Contact> contacts;
+  auto slope = [&](auto get) {
+    double st = 0, sy = 0, stt = 0, sty = 0;
+    const double n = static_cast<double>(contacts.size());
+    for (const auto& c : contacts) {
+      const double tt = c.t - contacts.back().t, y = get(c);
+      st += tt, sy += y, stt += tt * tt, sty += tt * y;
+    }
+    const double det = n * stt - st * st;
+    return (n >= 3 && det > 0) ? (n * sty - st * sy) / det : nan;
+  };
+  auto probe_tube = [&] {
+    const TubeMeasurement m = measure_tube();
+    double vl = nan, vr = nan;
+    if (m.ok) {
+      contacts.push_back({t_, m.y_contact_left, m.y_contact_right});
+      while (!contacts.empty() && contacts.front().t < t_ - tube_spec.speed_window - 1e-15)
+        contacts.pop_front();
+      vl = slope([](const Contact& c) { return c.yl; });
+      vr = slope([](const Contact& c) { return c.yr; });
+    }
+    const double vt = 0.5 * (vl + vr), travelled = v_sub * std::max(0.0, t_ - settle);
+    const double ca = scene_.material.eta * std::abs(vt) / tube_spec.gamma;
+    bool stable = m.ok && t_ >= settle;
+    if (stable && v_sub > 0)
+      stable = travelled >= tube_spec.skip_travel && std::isfinite(vt) &&
+               std::abs(std::abs(vl) / v_sub - 1) <= tube_spec.speed_tol &&
+               std::abs(std::abs(vr) / v_sub - 1) <= tube_spec.speed_tol;
+    if (stable) {
+      th.push_back(m.theta_mean);
+      tl.push_back(m.theta_left);
+      tr.push_back(m.theta_right);
+      if (v_sub > 0) cav.push_back(ca), vtv.push_back(vt);
+    }
+    res.samples.push_back({t_,
+                           steps_,
+                           {{"theta_left", m.ok ? m.theta_left : nan},
+                            {"theta_right", m.ok ? m.theta_right : nan},
+                            {"theta_mean", m.ok ? m.theta_mean : nan},
+                            {"y_contact_left", m.ok ? m.y_contact_left : nan},
+                            {"y_contact_right", m.ok ? m.y_contact_right : nan},
+                            {"y_first_left", m.y_first_left},
+                            {"y_first_right", m.y_first_right},
+                            {"y_apex", m.ok ? m.y_apex : nan},
+                            {"radius", m.ok ? m.radius : nan},
+                            {"rms", m.ok ? m.rms : nan},
+                            {"v_t_left", vl},
+                            {"v_t_right", vr},
+                            {"v_t", vt},
+                            {"ca", ca},
+                            {"travel", travelled},
+                            {"stable", stable ? 1.0 : 0.0},
+                            {"dt", dt_}}});
+  };
   auto probe = [&] {
     if (scene_.sessile_probe) return probe_sessile();
+    if (scene_.slip_probe) return probe_slip();
+    if (scene_.tube_probe) return probe_tube();
     const DropletMeasurement d = measure_droplet();
     Sample s{t_,
              steps_,
@@ -87,7 +173,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   double last_report = 0;
   res.reason = Termination::time_limit;
   while (true) {
-    if (t_ >= scene_.time.t_max) {
+    if (t_ >= t_stop) {
       res.reason = Termination::time_limit;
       break;
     }
@@ -103,7 +189,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     frame();
     if (probe_every && steps_ % probe_every == 0) {
       probe();
-      if (scene_.steady && signal.steady()) {
+      if (scene_.steady && !scene_.tube_probe && signal.steady()) {
         res.reason = Termination::steady;
         break;
       }
@@ -112,7 +198,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       const double w = wall();
       if (w - last_report >= 0.5) {
         last_report = w;
-        progress({steps_, t_, scene_.time.t_max, w, steps_ / std::max(w, 1e-9)});
+        progress({steps_, t_, t_stop, w, steps_ / std::max(w, 1e-9)});
       }
     }
   }
@@ -120,13 +206,12 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.t = t_;
   res.wall_s = wall();
   if (progress)
-    progress({steps_, t_, scene_.time.t_max, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
+    progress({steps_, t_, t_stop, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
 
   if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
     // Reported values are means over the last window (the signals oscillate);
     // a droplet's shape error is the largest in that window.
     const double t1 = res.samples.back().t, t0 = t1 - steady_spec.window;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     auto mean_of = [&](const char* key) {
       double s = 0;
       int n = 0;
@@ -137,8 +222,26 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       return n ? s / n : nan;
     };
     const auto st = signal.stats(t0, t1);
-    res.summary["window_samples"] = st.n;
-    if (scene_.sessile_probe) {
+    if (!scene_.tube_probe) res.summary["window_samples"] = st.n;
+    if (scene_.tube_probe) {
+      const MeanError e = mean_error_autocorrelated(th);
+      res.summary["theta_d"] = e.mean;
+      res.summary["theta_d_stderr"] = e.std_error;
+      res.summary["theta_d_std"] = e.stddev;
+      res.summary["theta_d_tau"] = e.tau;
+      res.summary["theta_left"] = mean_error_autocorrelated(tl).mean;
+      res.summary["theta_right"] = mean_error_autocorrelated(tr).mean;
+      res.summary["samples"] = static_cast<double>(th.size());
+      res.summary["ca"] = cav.empty() ? 0.0 : mean_error_autocorrelated(cav).mean;
+      res.summary["v_t"] = vtv.empty() ? 0.0 : mean_error_autocorrelated(vtv).mean;
+      res.summary["substrate_speed"] = v_sub;
+    } else if (scene_.slip_probe) {
+      res.summary["slip_length_measured"] = st.n ? st.mean : nan;
+      res.summary["slip_length_std"] = st.std;
+      for (const char* k : {"slip_bottom", "slip_top", "shear_rate", "u_first_bottom",
+                            "u_first_top"})
+        res.summary[k] = mean_of(k);
+    } else if (scene_.sessile_probe) {
       for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
                             "x_contact_right", "foot_left", "foot_right"})
         res.summary[k] = mean_of(k);
@@ -150,6 +253,10 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       res.summary["shape_error"] = st.shape_max;
       for (const char* k : {"radius", "pressure_bulk", "rho_bulk"}) res.summary[k] = mean_of(k);
     }
+  }
+  if (const auto& iv = scene_.forces.interfacial_viscosity) {
+    res.summary["eta_star"] = iv->eta_star;
+    res.summary["slip_length_set"] = iv->slip_length;  // inf (JSON null) for eta* = 0
   }
   return res;
 }

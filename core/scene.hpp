@@ -10,10 +10,14 @@
 
 #include "core/forces/artificial_viscosity.hpp"
 #include "core/forces/gravity.hpp"
+#include "core/forces/interfacial_viscosity.hpp"
+#include "core/forces/laminar_viscosity_morris.hpp"
 #include "core/forces/pair_force.hpp"
 #include "core/forces/wall_repulsion.hpp"
 #include "core/params.hpp"
 #include "core/probes/sessile_probe.hpp"
+#include "core/probes/slip_probe.hpp"
+#include "core/probes/tube_probe.hpp"
 #include "core/types.hpp"
 
 namespace dca::core {
@@ -78,6 +82,8 @@ struct Forces {
   bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests
   WallPressure wall_pressure = WallPressure::symmetric;
   std::optional<MonaghanViscosity> artificial_viscosity;
+  std::optional<MorrisViscosity> laminar_viscosity;  // at most one bulk viscosity
+  std::optional<InterfacialViscosity> interfacial_viscosity;
   std::optional<PairForceSpec> pair_force;
   std::optional<Gravity> gravity;
   std::optional<MonaghanKajtarWall> wall_repulsion;
@@ -90,6 +96,34 @@ struct Block {
   std::array<double, 3> origin{0, 0, 0};
   std::array<int, 3> cells{1, 1, 1};
   std::array<double, 3> velocity{0, 0, 0};
+  double start_time = 0;  // a solid block rests until then, then moves at velocity
+  double ramp = 0;        // ... reached linearly over this time after start_time
+};
+
+// The capillary tube's moving substrate (MODEL.md scene 3): solid block `block`
+// rests for `settle` seconds while the meniscus forms, then moves up (advancing)
+// or down (receding) at `speed` for `travel`; the run ends there (or at
+// /time/t_max if that is earlier). A receding run starts with the substrate and
+// the liquid raised by `travel`, so both directions sweep the same stretch of wall.
+enum class Direction { advancing, receding };
+struct SubstrateSpec {
+  double block, speed, travel, settle, ramp;
+  Direction direction = Direction::advancing;
+  static constexpr std::array<ParamSpec<SubstrateSpec>, 5> kParams{{
+      {"block", "-", 0.0, 0.0, 1e6, false, true, "index of the solid block that moves",
+       &SubstrateSpec::block},
+      {"speed", "m/s", 0.0, 0.0, 100.0, false, false, "substrate speed v", &SubstrateSpec::speed},
+      {"travel", "m", 1.2e-3, 0.0, 1.0, true, false, "distance the substrate moves",
+       &SubstrateSpec::travel},
+      {"settle", "s", 0.005, 0.0, 100.0, false, false,
+       "time at rest before the substrate moves (meniscus forms)", &SubstrateSpec::settle},
+      {"ramp", "s", 0.0, 0.0, 100.0, false, false,
+       "the speed rises linearly from 0 over this time (0 = at once)", &SubstrateSpec::ramp},
+  }};
+  double sign() const { return direction == Direction::advancing ? 1.0 : -1.0; }
+  // When the substrate's travel ends; infinite for a substrate at rest.
+  // (a ramp covers half the distance a full-speed start would).
+  double end_time() const { return speed > 0 ? settle + travel / speed + 0.5 * ramp : kInf; }
 };
 
 struct TimeSpec {
@@ -162,6 +196,9 @@ struct Scene {
   TimeSpec time = with_defaults<TimeSpec>();
   std::optional<DropletProbeSpec> droplet_probe;
   std::optional<SessileProbeSpec> sessile_probe;
+  std::optional<SlipProbeSpec> slip_probe;
+  std::optional<TubeProbeSpec> tube_probe;
+  std::optional<SubstrateSpec> substrate;
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
   double domain_margin = 10.0;  // particles farther than this many extents escape

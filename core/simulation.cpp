@@ -18,7 +18,20 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
   eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi,
                  scene.material.p_floor};
+  if (scene.forces.artificial_viscosity && scene.forces.laminar_viscosity)
+    throw SceneError("/forces", "one bulk viscosity: artificial_viscosity or laminar_viscosity");
   if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
+  if (scene.forces.laminar_viscosity) {
+    MorrisViscosity mv = *scene.forces.laminar_viscosity;
+    mv.prepare(scene.material.eta);
+    visc_ = mv;
+  }
+  // eta* = 0 is the force switched off: not compiled into the loop at all.
+  if (scene.forces.interfacial_viscosity && scene.forces.interfacial_viscosity->eta_star > 0) {
+    InterfacialViscosity iv = *scene.forces.interfacial_viscosity;
+    iv.prepare(scene.resolution.L0);
+    interfacial_ = iv;
+  }
   if (scene.forces.wall_repulsion) {
     MonaghanKajtarWall w = *scene.forces.wall_repulsion;
     w.prepare(scene.material.sound_speed, scene.resolution.L0);
@@ -43,6 +56,8 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   }
   search_radius_ =
       std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
+  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
+    search_radius_ = std::max(search_radius_, iv->range());
   build_particles();
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
@@ -73,40 +88,85 @@ template <int Dim>
 void Simulation<Dim>::build_particles() {
   const double L0 = scene_.resolution.L0;
   const double range = std::visit([](const auto& l) { return l.range(); }, law_);
-  for (const auto& b : scene_.blocks) {
-    if (b.phase != Phase::solid) continue;
-    SolidRegion reg;
-    for (int d = 0; d < Dim; ++d) {
-      reg.lo[d] = b.origin[d];
-      reg.hi[d] = b.origin[d] + b.cells[d] * L0;
-      reg.v[d] = b.velocity[d];
+  std::vector<Block> blocks = scene_.blocks;
+  if (const auto& sub = scene_.substrate) {
+    const auto k = static_cast<std::size_t>(sub->block);
+    if (k >= blocks.size() || blocks[k].phase != Phase::solid)
+      throw SceneError("/substrate/block", "must index a solid block of /geometry/blocks");
+    blocks[k].velocity = {0, sub->sign() * sub->speed, 0};
+    blocks[k].start_time = sub->settle;
+    blocks[k].ramp = sub->ramp;
+    if (sub->direction == Direction::receding) {
+      blocks[k].origin[1] += sub->travel;
+      for (auto& b : blocks)
+        if (b.phase == Phase::liquid) b.origin[1] += sub->travel;
     }
-    solids_.push_back(reg);
-    // A wall thinner than the pair force's range truncates the adhesion a liquid
-    // particle next to it feels (MODEL.md): legal, but worth a warning.
-    int thin = b.cells[0];
-    for (int d = 1; d < Dim; ++d) thin = std::min(thin, b.cells[d]);
-    if (thin * L0 < range * (1 - 1e-9))
-      warnings_.push_back("a solid block is " + std::to_string(thin) +
-                          " layers thick, thinner than the pair force's range (" +
-                          std::to_string(range / L0) + " L0): adhesion is truncated");
   }
   const double mass = scene_.material.rho0 * std::pow(L0, Dim);
-  for (const auto& b : scene_.blocks) {
+  for (const auto& b : blocks) {
     std::array<int, 3> n = b.cells;
     for (int d = Dim; d < 3; ++d) n[d] = 1;
     V vel;
     for (int d = 0; d < Dim; ++d) vel[d] = b.velocity[d];
+    SolidRegion reg;
+    if (b.phase == Phase::solid) {
+      for (int d = 0; d < Dim; ++d) {
+        reg.lo[d] = b.origin[d];
+        reg.hi[d] = b.origin[d] + b.cells[d] * L0;
+      }
+      reg.v = vel;
+      reg.offset = V::Zero();
+      reg.start = b.start_time;
+      reg.ramp = b.ramp;
+      reg.moving = b.start_time <= 0 && b.ramp <= 0;
+      reg.factor = reg.moving ? 1.0 : 0.0;
+      reg.id_begin = static_cast<std::uint32_t>(p_.size());
+      // A wall thinner than the pair force's range truncates the adhesion a
+      // liquid particle next to it feels (MODEL.md): legal, but worth a warning.
+      int thin = b.cells[0];
+      for (int d = 1; d < Dim; ++d) thin = std::min(thin, b.cells[d]);
+      if (thin * L0 < range * (1 - 1e-9))
+        warnings_.push_back("a solid block is " + std::to_string(thin) +
+                            " layers thick, thinner than the pair force's range (" +
+                            std::to_string(range / L0) + " L0): adhesion is truncated");
+    }
+    const V v0 = (b.phase == Phase::solid && !reg.moving) ? V::Zero() : vel;
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
           const int idx[3] = {i, j, k};
           V x;
           for (int d = 0; d < Dim; ++d) x[d] = b.origin[d] + (idx[d] + 0.5) * L0;
-          p_.add(x, vel, mass, b.phase);
+          p_.add(x, v0, mass, b.phase);
         }
+    if (b.phase == Phase::solid) {
+      reg.id_end = static_cast<std::uint32_t>(p_.size());
+      solids_.push_back(reg);
+    }
   }
   if (p_.size() == 0) throw SceneError("/geometry/blocks", "the scene has no particles");
+}
+
+// A solid block with a start time rests until then; from the step that reaches
+// it on, its particles carry the block's velocity, reached linearly over the ramp.
+template <int Dim>
+void Simulation<Dim>::start_solid_motion() {
+  for (auto& reg : solids_) {
+    if (reg.moving || t_ + 1e-15 < reg.start) continue;
+    const double f = reg.ramp > 0 ? std::min(1.0, (t_ - reg.start) / reg.ramp) : 1.0;
+    if (f == reg.factor) continue;
+    reg.factor = f;
+    reg.moving = f >= 1.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.id[i] >= reg.id_begin && p_.id[i] < reg.id_end) p_.v[i] = f * reg.v;
+  }
+}
+
+template <int Dim>
+double Simulation<Dim>::t_end() const {
+  double t = scene_.time.t_max;
+  if (scene_.substrate) t = std::min(t, scene_.substrate->end_time());
+  return t;
 }
 
 template <int Dim>
@@ -193,13 +253,17 @@ void Simulation<Dim>::compute_pressure() {
 }
 
 template <int Dim>
-template <int PressureMode, class Law, class Viscosity, class WallForce>
+template <int PressureMode, class Law, class Viscosity, class WallForce, class Iv>
 void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
-                                         const WallForce& wall) {
+                                         const WallForce& wall, const Iv& iv) {
+  constexpr bool kMorris = std::is_same_v<Viscosity, MorrisViscosity>;
   const double rk2 = kernel_.support() * kernel_.support();
-  double rf2 = 0, rw2 = 0;
+  double rf2 = 0, rw2 = 0, ri2 = 0;
+  bool visc_solids = true, iv_hard = true;
   if constexpr (Law::enabled) rf2 = law.range() * law.range();
   if constexpr (WallForce::enabled) rw2 = wall.range() * wall.range();
+  if constexpr (Viscosity::enabled) visc_solids = visc.acts_on_solids();
+  if constexpr (Iv::enabled) ri2 = iv.r2_max, iv_hard = iv.weight == InterfacialWeight::hard;
   const double c = eos_.c, h = h_;
   const long n = static_cast<long>(p_.size());
 #pragma omp parallel for schedule(dynamic, 256) \
@@ -217,6 +281,9 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
     const double pri_wall = 2.0 * std::max(p_.p[i], 0.0) / (rhoi * rhoi);
     const Phase phi = p_.phase[i];
     V acc = gravity_;
+    // first_layer interfacial weight: nearest solid, weighted tangential slip.
+    double iv_rmin2 = kInf, iv_sw = 0;
+    V iv_swdv = V::Zero();
     cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t j = b; j < e; ++j) {
         const V dx = xi - p_.x[j];
@@ -232,8 +299,14 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
                     ? pri_wall
                     : PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
           }
-          if constexpr (Viscosity::enabled)
-            s += visc.pi((vi - p_.v[j]).dot(dx), r2, h, c, 0.5 * (rhoi + p_.rho[j]));
+          if constexpr (Viscosity::enabled) {
+            if (visc_solids || p_.phase[j] != Phase::solid) {
+              if constexpr (kMorris)
+                acc += visc.coefficient(r2, h, gw, p_.m[j], rhoi, p_.rho[j]) * (vi - p_.v[j]);
+              else
+                s += visc.pi((vi - p_.v[j]).dot(dx), r2, h, c, 0.5 * (rhoi + p_.rho[j]));
+            }
+          }
           acc -= (p_.m[j] * s * gw) * dx;
         }
         if constexpr (Law::enabled) {
@@ -246,8 +319,26 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
           if (r2 < rw2 && p_.phase[j] == Phase::solid)
             acc += wall.coefficient(r2, p_.m[i], p_.m[j]) * dx;
         }
+        if constexpr (Iv::enabled) {
+          if (r2 <= ri2 && p_.phase[j] == Phase::solid) {
+            const V dv = vi - p_.v[j];
+            const V dvt = dv - (dv.dot(dx) / r2) * dx;  // tangential part (Eq. 17)
+            if (iv_hard) {
+              acc -= (iv.coef * inv_mi) * dvt;
+            } else {
+              const double w = iv.pair_weight(std::sqrt(r2));
+              iv_sw += w;
+              iv_swdv += w * dvt;
+              iv_rmin2 = std::min(iv_rmin2, r2);
+            }
+          }
+        }
       }
     });
+    if constexpr (Iv::enabled) {
+      if (!iv_hard && iv_sw > 0)
+        acc -= (iv.coef * inv_mi * iv.layer_factor(std::sqrt(iv_rmin2)) / iv_sw) * iv_swdv;
+    }
     p_.a[i] = acc;
   }
 }
@@ -255,15 +346,15 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
 template <int Dim>
 void Simulation<Dim>::compute_accelerations() {
   std::visit(
-      [&](const auto& law, const auto& visc, const auto& wall) {
+      [&](const auto& law, const auto& visc, const auto& wall, const auto& iv) {
         if (!scene_.forces.pressure)
-          accelerations_loop<kPressureOff>(law, visc, wall);
+          accelerations_loop<kPressureOff>(law, visc, wall, iv);
         else if (solids_.empty() || scene_.forces.wall_pressure == WallPressure::symmetric)
-          accelerations_loop<kPressureLiquid>(law, visc, wall);
+          accelerations_loop<kPressureLiquid>(law, visc, wall, iv);
         else
-          accelerations_loop<kPressureWithSolids>(law, visc, wall);
+          accelerations_loop<kPressureWithSolids>(law, visc, wall, iv);
       },
-      law_, visc_, wall_);
+      law_, visc_, wall_, interfacial_);
 }
 
 template <int Dim>
@@ -274,11 +365,21 @@ TimeStepLimits Simulation<Dim>::dt_limits() const {
   lim.force = a_max_ > 0 ? ts.cfl_force * std::sqrt(h_ / a_max_) : kInf;
   const double nu = std::visit(
       [&](const auto& v) {
-        if constexpr (std::decay_t<decltype(v)>::enabled) return v.nu_effective(h_, eos_.c);
+        using Vt = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<Vt, MonaghanViscosity>) return v.nu_effective(h_, eos_.c);
+        if constexpr (std::is_same_v<Vt, MorrisViscosity>)
+          return v.nu_effective(scene_.material.rho0);
         return 0.0;
       },
       visc_);
   lim.viscous = nu > 0 ? ts.cfl_viscous * h_ * h_ / nu : kInf;
+  // The interfacial force is a drag of rate k on the first layer; the explicit
+  // kick is stable for dt k < 2, and dt <= 2 cfl_viscous / k keeps it accurate.
+  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_)) {
+    const double m0 = scene_.material.rho0 * std::pow(scene_.resolution.L0, Dim);
+    const double k = iv->damping_rate(m0);
+    if (k > 0) lim.viscous = std::min(lim.viscous, 2.0 * ts.cfl_viscous / k);
+  }
   return lim;
 }
 
@@ -310,7 +411,7 @@ bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
   // Penetration: a liquid particle inside the extent of a solid block (its
   // particles' cells), which moves with the block's prescribed velocity.
   for (const auto& reg : solids_) {
-    const V shift = reg.v * t_;
+    const V shift = reg.offset;
     for (long i = 0; i < n; ++i) {
       if (p_.phase[i] != Phase::liquid) continue;
       bool in = true;
@@ -329,9 +430,11 @@ bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
 
 template <int Dim>
 bool Simulation<Dim>::step() {
+  start_solid_motion();
   dt_ = scene_.time.dt > 0 ? scene_.time.dt : dt_limits().min();
   const double half = 0.5 * dt_;
   const long n = static_cast<long>(p_.size());
+  for (auto& reg : solids_) reg.offset += dt_ * reg.factor * reg.v;
   for (long i = 0; i < n; ++i) {
     if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
     p_.x[i] += dt_ * p_.v[i];  // solids move with their prescribed velocity

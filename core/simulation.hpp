@@ -7,6 +7,8 @@
 
 #include "core/cell_list.hpp"
 #include "core/forces/artificial_viscosity.hpp"
+#include "core/forces/interfacial_viscosity.hpp"
+#include "core/forces/laminar_viscosity_morris.hpp"
 #include "core/forces/pair_force.hpp"
 #include "core/forces/tait_eos.hpp"
 #include "core/forces/wall_repulsion.hpp"
@@ -14,6 +16,8 @@
 #include "core/particles.hpp"
 #include "core/probes/droplet_probe.hpp"
 #include "core/probes/sessile_probe.hpp"
+#include "core/probes/slip_probe.hpp"
+#include "core/probes/tube_probe.hpp"
 #include "core/run_result.hpp"
 #include "core/scene.hpp"
 
@@ -55,11 +59,16 @@ class Simulation {
   void refresh();
   DropletMeasurement measure_droplet();
   SessileMeasurement measure_sessile();
+  SlipMeasurement measure_slip();
+  TubeMeasurement measure_tube();
+  // When the run ends: /time/t_max, or earlier where a substrate's travel ends.
+  double t_end() const;
   void write_vtk(const std::string& path) const;
 
  private:
-  using Visc = std::variant<NoViscosity, MonaghanViscosity>;
+  using Visc = std::variant<NoViscosity, MonaghanViscosity, MorrisViscosity>;
   using Wall = std::variant<NoWallForce, MonaghanKajtarWall>;
+  using Interfacial = std::variant<NoInterfacialViscosity, InterfacialViscosity>;
   void build_particles();
   void compute_density();
   void compute_pressure();
@@ -68,8 +77,10 @@ class Simulation {
   // The pressure term's variant, fixed per run: off (tests), liquid only, or
   // with solids (mirrored wall pressure), so scenes without walls pay nothing.
   static constexpr int kPressureOff = 0, kPressureLiquid = 1, kPressureWithSolids = 2;
-  template <int PressureMode, class Law, class Viscosity, class WallForce>
-  void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall);
+  template <int PressureMode, class Law, class Viscosity, class WallForce, class Iv>
+  void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall,
+                          const Iv& iv);
+  void start_solid_motion();
   void compute_virial_pressure();
   void compute_kernel_sum();
   template <class Weight>
@@ -86,6 +97,7 @@ class Simulation {
   PairStrengths alpha_;
   Visc visc_;
   Wall wall_;
+  Interfacial interfacial_;
   V gravity_ = V::Zero();
   std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;
@@ -93,8 +105,15 @@ class Simulation {
   long steps_ = 0;
   double v_max_ = 0, a_max_ = 0;
   V domain_lo_, domain_hi_;
+  // A solid block's extent at t = 0, its velocity once it moves, and how far it
+  // has moved; ids [id_begin, id_end) are its particles.
   struct SolidRegion {
-    V lo, hi, v;
+    V lo = V::Zero(), hi = V::Zero(), v = V::Zero(), offset = V::Zero();
+    double start = 0, ramp = 0, factor = 0;  // velocity = factor * v
+    bool moving = false;
+    std::uint32_t id_begin = 0, id_end = 0;
+    V lo_now() const { return lo + offset; }
+    V hi_now() const { return hi + offset; }
   };
   std::vector<SolidRegion> solids_;
   std::vector<std::string> warnings_;

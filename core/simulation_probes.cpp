@@ -73,7 +73,7 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
     yc /= mass;
     double y_wall = -kInf;
     for (const auto& reg : solids_) {
-      const double top = reg.hi[1] + reg.v[1] * t_;
+      const double top = reg.hi_now()[1];
       if (top <= yc) y_wall = std::max(y_wall, top);
     }
     const SessileProbeSpec spec = scene_.sessile_probe.value_or(with_defaults<SessileProbeSpec>());
@@ -88,6 +88,58 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
 }
 
 template <int Dim>
+SlipMeasurement Simulation<Dim>::measure_slip() {
+  SlipMeasurement m;
+  if constexpr (Dim != 2) {
+    throw std::logic_error("the slip probe is 2D");
+  } else {
+    double yc = 0, mass = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.phase[i] == Phase::liquid) yc += p_.m[i] * p_.x[i][1], mass += p_.m[i];
+    yc /= mass;
+    // The walls: the nearest solid block below and above the liquid's centroid.
+    const SolidRegion *bot = nullptr, *top = nullptr;
+    for (const auto& reg : solids_) {
+      if (reg.hi_now()[1] <= yc && (!bot || reg.hi_now()[1] > bot->hi_now()[1])) bot = &reg;
+      if (reg.lo_now()[1] >= yc && (!top || reg.lo_now()[1] < top->lo_now()[1])) top = &reg;
+    }
+    if (!bot || !top) {
+      m.error = "the slip channel needs a solid block below and above the liquid";
+      return m;
+    }
+    const SlipWalls w{bot->hi_now()[1], top->lo_now()[1], bot->factor * bot->v[0],
+                      top->factor * top->v[0]};
+    return dca::core::measure_slip(p_, scene_.slip_probe.value_or(with_defaults<SlipProbeSpec>()),
+                                   scene_.resolution.L0, w);
+  }
+}
+
+template <int Dim>
+TubeMeasurement Simulation<Dim>::measure_tube() {
+  TubeMeasurement m;
+  if constexpr (Dim != 2) {
+    throw std::logic_error("the tube probe is 2D");
+  } else {
+    double xc = 0, mass = 0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.phase[i] == Phase::liquid) xc += p_.m[i] * p_.x[i][0], mass += p_.m[i];
+    xc /= mass;
+    // The side walls: the nearest solid block left and right of the centroid.
+    double xl = -kInf, xr = kInf;
+    for (const auto& reg : solids_) {
+      if (reg.hi_now()[0] <= xc) xl = std::max(xl, reg.hi_now()[0]);
+      if (reg.lo_now()[0] >= xc) xr = std::min(xr, reg.lo_now()[0]);
+    }
+    if (!std::isfinite(xl) || !std::isfinite(xr)) {
+      m.error = "the tube probe needs a solid wall on each side of the liquid";
+      return m;
+    }
+    return dca::core::measure_tube(p_, scene_.tube_probe.value_or(with_defaults<TubeProbeSpec>()),
+                                   scene_.resolution.L0, xl, xr);
+  }
+}
+
+template <int Dim>
 void Simulation<Dim>::write_vtk(const std::string& path) const {
   write_vtk_points<Dim>(p_, path);
 }
@@ -97,6 +149,8 @@ template void Simulation<2>::compute_virial_pressure();
 template double Simulation<2>::neighbours_mean();
 template DropletMeasurement Simulation<2>::measure_droplet();
 template SessileMeasurement Simulation<2>::measure_sessile();
+template SlipMeasurement Simulation<2>::measure_slip();
+template TubeMeasurement Simulation<2>::measure_tube();
 template void Simulation<2>::write_vtk(const std::string&) const;
 
 }  // namespace dca::core

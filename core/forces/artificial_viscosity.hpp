@@ -4,6 +4,10 @@
 //   mu = h v_ij . x_ij / (r^2 + 0.01 h^2).
 // Its effective kinematic viscosity in 2D is about alpha h c / 8 (MODEL.md); it is
 // the only dissipation in the bulk, the material eta enters only Ca and Eq. 18.
+// With solid_pairs = 1 (default) it also acts between liquid and solid particles,
+// which gives a wall a tangential friction of its own; solid_pairs = 0 leaves the
+// interfacial viscous force (Eqs. 16-19) as the only tangential wall coupling,
+// which is what Eq. 18's slip length assumes.
 #pragma once
 
 #include <array>
@@ -20,13 +24,18 @@ struct MonaghanViscosity {
   static constexpr bool enabled = true;
   double alpha;
   double beta;
+  double solid_pairs;
 
-  static constexpr std::array<ParamSpec<MonaghanViscosity>, 2> kParams{{
+  static constexpr std::array<ParamSpec<MonaghanViscosity>, 3> kParams{{
       {"alpha", "-", 1.0, 0.0, 100.0, false, false, "linear (bulk) coefficient",
        &MonaghanViscosity::alpha},
       {"beta", "-", 0.0, 0.0, 100.0, false, false, "quadratic (shock) coefficient",
        &MonaghanViscosity::beta},
+      {"solid_pairs", "-", 1.0, 0.0, 1.0, false, true,
+       "1: also between liquid and solid particles; 0: liquid pairs only",
+       &MonaghanViscosity::solid_pairs},
   }};
+  bool acts_on_solids() const { return solid_pairs != 0.0; }
 
   // Pi_ij for one pair; the caller passes the pair averages cbar and rhobar.
   double pi(double vx, double r2, double h, double cbar, double rhobar) const {

@@ -157,12 +157,49 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   return spec;
 }
 
+// eta_star or slip_length, not both; the other is filled in by Eq. 18 once the
+// material's eta and L0 are known (finish_interfacial).
+InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
+  require_object(j, path);
+  auto iv = parse_params<InterfacialViscosity>(j, path, {"weight"});
+  const bool has_eta = j.contains("eta_star"), has_ls = j.contains("slip_length");
+  if (has_eta == has_ls)
+    throw SceneError(path, "give exactly one of eta_star (Pa s) and slip_length (m)");
+  if (!has_eta) iv.eta_star = -1;  // marks "from slip_length"
+  if (j.contains("weight")) {
+    const std::string w = string_at(j["weight"], path + "/weight");
+    if (w == "hard")
+      iv.weight = InterfacialWeight::hard;
+    else if (w == "first_layer")
+      iv.weight = InterfacialWeight::first_layer;
+    else
+      throw SceneError(path + "/weight", "unknown weight '" + w + "'; known: hard, first_layer");
+  }
+  if (!(iv.layer_zero_over_L0 > iv.layer_full_over_L0))
+    throw SceneError(path + "/layer_zero_over_L0", "must exceed layer_full_over_L0");
+  return iv;
+}
+
+void finish_interfacial(Scene& s) {
+  auto& iv = *s.forces.interfacial_viscosity;
+  const double eta = s.material.eta, L0 = s.resolution.L0, a = iv.area_over_L0;
+  if (iv.eta_star < 0) {
+    iv.eta_star = InterfacialViscosity::eta_star_from_slip(eta, L0, iv.slip_length, a);
+  } else {
+    iv.slip_length = InterfacialViscosity::slip_from_eta_star(eta, L0, iv.eta_star, a);
+    if (iv.slip_length < 0)
+      throw SceneError("/forces/interfacial_viscosity/eta_star",
+                       "eta_star above eta / area_over_L0 gives a negative slip length by Eq. 18; "
+                       "allowed [0, eta / area_over_L0]");
+  }
+}
+
 }  // namespace
 
 Scene parse_scene(const json& j) {
   check_keys(j, "",
              {"name", "description", "dimension", "material", "resolution", "kernel", "density",
-              "forces", "geometry", "time", "probes", "stop", "output", "threads"});
+              "forces", "geometry", "time", "probes", "stop", "output", "threads", "substrate"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
@@ -203,7 +240,8 @@ Scene parse_scene(const json& j) {
   {
     const json& f = j["forces"];
     check_keys(f, "/forces",
-               {"pressure", "artificial_viscosity", "pair_force", "gravity", "wall_repulsion"});
+               {"pressure", "artificial_viscosity", "laminar_viscosity", "interfacial_viscosity",
+                "pair_force", "gravity", "wall_repulsion"});
     s.forces.pressure = f.contains("pressure");
     if (s.forces.pressure) {
       check_keys(f["pressure"], "/forces/pressure", {"wall"});
@@ -221,6 +259,15 @@ Scene parse_scene(const json& j) {
     if (f.contains("artificial_viscosity"))
       s.forces.artificial_viscosity = parse_params<MonaghanViscosity>(
           f["artificial_viscosity"], "/forces/artificial_viscosity");
+    if (f.contains("laminar_viscosity"))
+      s.forces.laminar_viscosity =
+          parse_params<MorrisViscosity>(f["laminar_viscosity"], "/forces/laminar_viscosity");
+    if (s.forces.artificial_viscosity && s.forces.laminar_viscosity)
+      throw SceneError("/forces/laminar_viscosity",
+                       "one bulk viscosity per scene: remove artificial_viscosity or this");
+    if (f.contains("interfacial_viscosity"))
+      s.forces.interfacial_viscosity =
+          parse_interfacial(f["interfacial_viscosity"], "/forces/interfacial_viscosity");
     if (f.contains("pair_force"))
       s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
     if (f.contains("gravity"))
@@ -244,7 +291,7 @@ Scene parse_scene(const json& j) {
     for (std::size_t k = 0; k < g["blocks"].size(); ++k) {
       const std::string p = "/geometry/blocks/" + std::to_string(k);
       const json& b = g["blocks"][k];
-      check_keys(b, p, {"phase", "origin", "cells", "velocity"});
+      check_keys(b, p, {"phase", "origin", "cells", "velocity", "start_time"});
       Block blk;
       if (b.contains("phase")) {
         const std::string ph = string_at(b["phase"], p + "/phase");
@@ -270,27 +317,61 @@ Scene parse_scene(const json& j) {
             array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
         blk.velocity = {v[0], v[1], 0};
       }
+      if (b.contains("start_time")) {
+        blk.start_time = number_at(b["start_time"], p + "/start_time");
+        if (blk.start_time < 0 || blk.start_time > 1e3)
+          throw SceneError(p + "/start_time", "allowed [0, 1000] s");
+      }
       s.blocks.push_back(blk);
     }
   }
   if (j.contains("time")) s.time = parse_params<TimeSpec>(j["time"], "/time");
   if (j.contains("probes")) {
-    check_keys(j["probes"], "/probes", {"droplet", "sessile"});
+    check_keys(j["probes"], "/probes", {"droplet", "sessile", "slip", "tube"});
     if (j["probes"].contains("droplet"))
       s.droplet_probe = parse_params<DropletProbeSpec>(j["probes"]["droplet"], "/probes/droplet");
     if (j["probes"].contains("sessile"))
       s.sessile_probe = parse_params<SessileProbeSpec>(j["probes"]["sessile"], "/probes/sessile");
-    if (s.droplet_probe && s.sessile_probe)
-      throw SceneError("/probes", "a scene has one probe: droplet or sessile, not both");
+    if (j["probes"].contains("slip"))
+      s.slip_probe = parse_params<SlipProbeSpec>(j["probes"]["slip"], "/probes/slip");
+    if (j["probes"].contains("tube"))
+      s.tube_probe = parse_params<TubeProbeSpec>(j["probes"]["tube"], "/probes/tube");
+    if (j["probes"].size() > 1)
+      throw SceneError("/probes", "a scene has one probe: droplet, sessile, slip or tube");
   }
   if (j.contains("stop")) {
     check_keys(j["stop"], "/stop", {"steady"});
     if (j["stop"].contains("steady"))
       s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
-    if (s.steady && !s.droplet_probe && !s.sessile_probe)
+    if (s.steady && !s.droplet_probe && !s.sessile_probe && !s.slip_probe)
       throw SceneError("/stop/steady",
-                       "needs a probe to watch (/probes/droplet: gamma, /probes/sessile: theta)");
+                       "needs a probe to watch (/probes/droplet: gamma, /probes/sessile: theta, "
+                       "/probes/slip: slip length)");
   }
+  if (j.contains("substrate")) {
+    const json& sj = j["substrate"];
+    SubstrateSpec sub = parse_params<SubstrateSpec>(sj, "/substrate", {"direction"});
+    if (sj.contains("direction")) {
+      const std::string d = string_at(sj["direction"], "/substrate/direction");
+      if (d == "advancing")
+        sub.direction = Direction::advancing;
+      else if (d == "receding")
+        sub.direction = Direction::receding;
+      else
+        throw SceneError("/substrate/direction",
+                         "unknown direction '" + d + "'; known: advancing, receding");
+    }
+    const auto k = static_cast<std::size_t>(sub.block);
+    if (k >= s.blocks.size() || s.blocks[k].phase != Phase::solid)
+      throw SceneError("/substrate/block", "must index a solid block of /geometry/blocks (0.." +
+                                               std::to_string(s.blocks.size() - 1) + ")");
+    const auto& bv = s.blocks[k].velocity;
+    if (bv[0] != 0 || bv[1] != 0 || s.blocks[k].start_time != 0)
+      throw SceneError("/geometry/blocks/" + std::to_string(k),
+                       "the substrate block's velocity and start_time are set by /substrate");
+    s.substrate = sub;
+  }
+  if (s.forces.interfacial_viscosity) finish_interfacial(s);
   if (j.contains("output")) {
     check_keys(j["output"], "/output", {"vtk"});
     if (j["output"].contains("vtk")) {
@@ -340,6 +421,16 @@ json scene_to_json(const Scene& s) {
         {"wall", s.forces.wall_pressure == WallPressure::mirror ? "mirror" : "symmetric"}};
   if (s.forces.artificial_viscosity)
     f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
+  if (s.forces.laminar_viscosity)
+    f["laminar_viscosity"] = params_to_json(*s.forces.laminar_viscosity);
+  if (s.forces.interfacial_viscosity) {
+    // eta_star is written (it determines slip_length), so a round trip is exact.
+    const auto& iv = *s.forces.interfacial_viscosity;
+    json o = params_to_json(iv);
+    o.erase("slip_length");
+    o["weight"] = iv.weight == InterfacialWeight::hard ? "hard" : "first_layer";
+    f["interfacial_viscosity"] = o;
+  }
   if (s.forces.pair_force) {
     const auto& pf = *s.forces.pair_force;
     json pj = std::visit(
@@ -366,12 +457,20 @@ json scene_to_json(const Scene& s) {
     blocks.push_back({{"phase", b.phase == Phase::liquid ? "liquid" : "solid"},
                       {"origin", {b.origin[0], b.origin[1]}},
                       {"cells", {b.cells[0], b.cells[1]}},
-                      {"velocity", {b.velocity[0], b.velocity[1]}}});
+                      {"velocity", {b.velocity[0], b.velocity[1]}},
+                      {"start_time", b.start_time}});
   j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
   j["time"] = params_to_json(s.time);
   if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
   if (s.sessile_probe) j["probes"]["sessile"] = params_to_json(*s.sessile_probe);
+  if (s.slip_probe) j["probes"]["slip"] = params_to_json(*s.slip_probe);
+  if (s.tube_probe) j["probes"]["tube"] = params_to_json(*s.tube_probe);
   if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
+  if (s.substrate) {
+    j["substrate"] = params_to_json(*s.substrate);
+    j["substrate"]["direction"] =
+        s.substrate->direction == Direction::advancing ? "advancing" : "receding";
+  }
   j["output"]["vtk"] = params_to_json(s.vtk);
   j["output"]["vtk"]["dir"] = s.vtk.dir;
   return j;

@@ -1,0 +1,57 @@
+#include "core/probes/slip_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dca::core {
+
+SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
+                             const SlipWalls& w) {
+  SlipMeasurement m;
+  double x_lo = kInf, x_hi = -kInf;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == Phase::liquid) x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
+  if (!(x_hi > x_lo)) {
+    m.error = "no liquid";
+    return m;
+  }
+  const double xc = 0.5 * (x_lo + x_hi), half = 0.5 * spec.window_fraction * (x_hi - x_lo);
+  const double y0 = w.y_bottom + spec.exclude_layers * L0, y1 = w.y_top - spec.exclude_layers * L0;
+  // Least squares u = a + b (y - ym) on the window's particles.
+  double sy = 0, su = 0, syy = 0, syu = 0, n = 0;
+  double fb = 0, nb = 0, ft = 0, nt = 0;
+  const double ym = 0.5 * (w.y_bottom + w.y_top);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid || std::abs(p.x[i][0] - xc) > half) continue;
+    const double y = p.x[i][1], u = p.v[i][0];
+    if (y - w.y_bottom < L0) fb += u, ++nb;
+    if (w.y_top - y < L0) ft += u, ++nt;
+    if (y < y0 || y > y1) continue;
+    const double d = y - ym;
+    sy += d, su += u, syy += d * d, syu += d * u, ++n;
+  }
+  m.n = static_cast<std::size_t>(n);
+  const double det = n * syy - sy * sy;
+  if (n < 3 || !(det > 0)) {
+    m.error = "too few liquid particles in the fit window";
+    return m;
+  }
+  const double b = (n * syu - sy * su) / det, a = (su - b * sy) / n;
+  m.shear_rate = b;
+  m.u_mid = a;
+  m.u_first_bottom = nb ? fb / nb : 0;
+  m.u_first_top = nt ? ft / nt : 0;
+  // Walls that do not couple (free slip, eta* = 0) leave no shear to measure.
+  const double b_ref = std::abs(w.u_top - w.u_bottom) / (w.y_top - w.y_bottom);
+  if (!(std::abs(b) > 1e-3 * b_ref)) {
+    m.error = "no shear across the layer (free slip: the slip length is unbounded)";
+    return m;
+  }
+  m.slip_bottom = (a + b * (w.y_bottom - ym) - w.u_bottom) / b;
+  m.slip_top = (w.u_top - (a + b * (w.y_top - ym))) / b;
+  m.slip_mean = 0.5 * (m.slip_bottom + m.slip_top);
+  m.ok = true;
+  return m;
+}
+
+}  // namespace dca::core

@@ -1,0 +1,47 @@
+// Slip-channel probe (MODEL.md "Analytic checks"): a liquid layer sheared between
+// two walls moving tangentially (x) at U_bottom and U_top. In the steady state the
+// profile is linear, u(y) = a + b y, and a Navier slip length on each wall is
+//   Ls_bottom = (u(y_bottom) - U_bottom) / b,   Ls_top = (U_top - u(y_top)) / b,
+// with y_bottom, y_top the walls' surfaces (the solid blocks' edges, half a
+// spacing beyond the outer solid particles). Couette with slip on both walls:
+// u(y) = U (y - y_bottom + Ls) / (H + 2 Ls). The line is fitted to the liquid
+// particles in the central window_fraction of the layer's length (its ends are
+// free surfaces) and at least exclude_layers L0 from either wall.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/params.hpp"
+#include "core/particles.hpp"
+
+namespace dca::core {
+
+struct SlipProbeSpec {
+  double every, window_fraction, exclude_layers;
+  static constexpr std::array<ParamSpec<SlipProbeSpec>, 3> kParams{{
+      {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SlipProbeSpec::every},
+      {"window_fraction", "-", 0.5, 0.0, 1.0, true, false,
+       "central part of the layer's length that is fitted", &SlipProbeSpec::window_fraction},
+      {"exclude_layers", "L0", 2.0, 0.0, 100.0, false, false,
+       "liquid this close to a wall is left out of the fit", &SlipProbeSpec::exclude_layers},
+  }};
+};
+
+struct SlipWalls {
+  double y_bottom, y_top, u_bottom, u_top;
+};
+
+struct SlipMeasurement {
+  bool ok = false;
+  std::string error;
+  double shear_rate = 0, u_mid = 0;  // b, and u at the channel's mid-height
+  double slip_bottom = 0, slip_top = 0, slip_mean = 0;
+  double u_first_bottom = 0, u_first_top = 0;  // mean u of the liquid within 1 L0 of each wall
+  std::size_t n = 0;
+};
+
+SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
+                             const SlipWalls& walls);
+
+}  // namespace dca::core
