@@ -29,6 +29,11 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene value: key.path=value (repeatable)");
   std::string samples_csv;
   run->add_option("--samples", samples_csv, "write every probe sample to this CSV file");
+  std::string gamma_from;
+  run->add_option("--gamma-from", gamma_from,
+                  "tube probe: gamma for Ca from a surface-tension calibration's --out JSON, "
+                  "interpolated at the scene's alpha1")
+      ->check(CLI::ExistingFile);
   add_common(run);
 
   auto* cal =
@@ -94,7 +99,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (*run) return dca::cli::cmd_run(scene_path, sets, samples_csv, c);
+    if (*run) return dca::cli::cmd_run(scene_path, sets, samples_csv, gamma_from, c);
     if (*ca) {
       if (ca_alpha1 && !alpha1_from.empty())
         throw std::invalid_argument("--alpha1 and --alpha1-from exclude each other");

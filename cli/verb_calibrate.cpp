@@ -1,3 +1,4 @@
+#include <algorithm>
 // dca calibrate surface-tension: alpha1 -> gamma with the free droplet.
 #include <cmath>
 #include <cstdio>
@@ -122,6 +123,32 @@ double alpha1_from_calibration(const std::string& path) {
   throw std::invalid_argument("'" + path +
                               "' holds no alpha1_for_target: run dca calibrate surface-tension "
                               "--target-gamma G --out FILE.json first");
+}
+
+double gamma_from_calibration(const std::string& path, double alpha1) {
+  const json j = core::read_json_file(path);
+  if (!j.contains("points") || !j["points"].is_array() || j["points"].size() < 2)
+    throw std::invalid_argument("'" + path +
+                                "' holds no calibration points: use the --out file of dca "
+                                "calibrate surface-tension");
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& p : j["points"]) {
+    if (!p.contains("alpha1") || !p.contains("gamma") || !p["alpha1"].is_number() ||
+        !p["gamma"].is_number())
+      throw std::invalid_argument("'" + path + "': a point lacks a numeric alpha1 or gamma");
+    pts.emplace_back(p["alpha1"].get<double>(), p["gamma"].get<double>());
+  }
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+    if (alpha1 >= pts[k].first && alpha1 <= pts[k + 1].first) {
+      const double f = (alpha1 - pts[k].first) / (pts[k + 1].first - pts[k].first);
+      return pts[k].second + f * (pts[k + 1].second - pts[k].second);
+    }
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the scene's alpha1 = %g J is outside the calibrated range [%g, %g] J", alpha1,
+                pts.front().first, pts.back().first);
+  throw std::invalid_argument("'" + path + "': " + buf);
 }
 
 int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha2,

@@ -13,7 +13,10 @@ struct Common {
 };
 
 int cmd_run(const std::string& path, const std::vector<std::string>& sets,
-            const std::string& samples_csv, const Common& c);
+            const std::string& samples_csv, const std::string& gamma_from, const Common& c);
+// gamma at alpha1, interpolated between the points of a surface-tension
+// calibration's --out JSON; throws std::invalid_argument outside their range.
+double gamma_from_calibration(const std::string& path, double alpha1);
 int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
                         const std::vector<std::string>& sets, std::optional<double> target,
                         const std::string& out, const Common& c);

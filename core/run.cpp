@@ -1,7 +1,7 @@
 // The run loop: steps, probes at their cadence, stop rules, VTK frames, progress.
 #include <chrono>
-#include <deque>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <limits>
 
@@ -205,8 +205,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.steps = steps_;
   res.t = t_;
   res.wall_s = wall();
-  if (progress)
-    progress({steps_, t_, t_stop, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
+  if (progress) progress({steps_, t_, t_stop, res.wall_s, steps_ / std::max(res.wall_s, 1e-9)});
 
   if (probe_every && !res.samples.empty() && !is_failure(res.reason)) {
     // Reported values are means over the last window (the signals oscillate);
@@ -238,8 +237,8 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     } else if (scene_.slip_probe) {
       res.summary["slip_length_measured"] = st.n ? st.mean : nan;
       res.summary["slip_length_std"] = st.std;
-      for (const char* k : {"slip_bottom", "slip_top", "shear_rate", "u_first_bottom",
-                            "u_first_top"})
+      for (const char* k :
+           {"slip_bottom", "slip_top", "shear_rate", "u_first_bottom", "u_first_top"})
         res.summary[k] = mean_of(k);
     } else if (scene_.sessile_probe) {
       for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",

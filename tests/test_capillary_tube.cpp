@@ -123,13 +123,12 @@ TEST_CASE("Substrate: bad input names the field", "[tube][errors]") {
 }
 
 // CI-sized: 0.3 ms at rest, 0.15 mm of travel at 0.13 m/s (~1.5 ms, ~300 steps).
-TEST_CASE("CapillaryTube: a short run in each direction gives finite samples",
-          "[tube][physics]") {
+TEST_CASE("CapillaryTube: a short run in each direction gives finite samples", "[tube][physics]") {
   for (const char* dir : {"advancing", "receding"}) {
-    const Scene s = tube({"substrate.speed=0.13", std::string("direction=") + dir,
-                          "substrate.settle=3e-4", "substrate.ramp=0", "substrate.travel=1.5e-4",
-                          "probes.tube.skip_travel=0", "probes.tube.speed_window=5e-4",
-                          "probes.tube.speed_tol=10"});
+    const Scene s =
+        tube({"substrate.speed=0.13", std::string("direction=") + dir, "substrate.settle=3e-4",
+              "substrate.ramp=0", "substrate.travel=1.5e-4", "probes.tube.skip_travel=0",
+              "probes.tube.speed_window=5e-4", "probes.tube.speed_tol=10"});
     Simulation<2> sim(s);
     const RunResult r = sim.run();
     INFO(dir << ": " << r.detail);

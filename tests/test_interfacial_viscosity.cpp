@@ -28,7 +28,10 @@ json pair_scene(double dx, double dy, double vx, double vy, const json& iv) {
           {"geometry",
            {{"blocks",
              {{{"phase", "solid"}, {"origin", {0.0, 0.0}}, {"cells", {1, 1}}},
-              {{"phase", "liquid"}, {"origin", {dx, dy}}, {"cells", {1, 1}}, {"velocity", {vx, vy}}}}}}},
+              {{"phase", "liquid"},
+               {"origin", {dx, dy}},
+               {"cells", {1, 1}},
+               {"velocity", {vx, vy}}}}}}},
           {"time", {{"t_max", 1e-6}}}};
 }
 
@@ -90,7 +93,8 @@ TEST_CASE("InterfacialViscosity: Eq. 18 converts both ways and is recorded", "[i
   CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, kEta) == Approx(0).margin(1e-15));
   CHECK(std::isinf(InterfacialViscosity::slip_from_eta_star(kEta, kL0, 0.0)));
   // The paper's eta* = 0.003 Pa s at L0 = 25 um, eta = 0.04: Ls = 154 um (MODEL.md).
-  CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, 0.003) == Approx(154.17e-6).epsilon(1e-3));
+  CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, 0.003) ==
+        Approx(154.17e-6).epsilon(1e-3));
   // A scene giving slip_length records eta_star, and the other way round.
   const Scene a = parse_scene(pair_scene(0, kL0, 0, 0, {{"slip_length", Ls}}));
   CHECK(a.forces.interfacial_viscosity->eta_star == Approx(es));

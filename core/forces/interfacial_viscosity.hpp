@@ -85,8 +85,8 @@ struct InterfacialViscosity {
     full = layer_full_over_L0 * L0;
     zero = layer_zero_over_L0 * L0;
     inv_span = 1.0 / (zero - full);
-    const double r = weight == InterfacialWeight::hard ? radius_over_L0 * L0 * (1.0 + tolerance)
-                                                       : zero;
+    const double r =
+        weight == InterfacialWeight::hard ? radius_over_L0 * L0 * (1.0 + tolerance) : zero;
     r2_max = r * r;
   }
   double range() const { return std::sqrt(r2_max); }

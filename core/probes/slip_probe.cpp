@@ -10,7 +10,8 @@ SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, d
   SlipMeasurement m;
   double x_lo = kInf, x_hi = -kInf;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.phase[i] == Phase::liquid) x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
+    if (p.phase[i] == Phase::liquid)
+      x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
   if (!(x_hi > x_lo)) {
     m.error = "no liquid";
     return m;

@@ -54,8 +54,8 @@ TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, d
     const double xm = 0.5 * (x_left + x_right);
     const double dy = std::sqrt(std::max(0.0, c.R * c.R - (xm - c.xc) * (xm - c.xc)));
     const double mid_end = pts[pts.size() / 2][1];
-    m.y_apex = std::abs(c.yc + dy - mid_end) <= std::abs(c.yc - dy - mid_end) ? c.yc + dy
-                                                                             : c.yc - dy;
+    m.y_apex =
+        std::abs(c.yc + dy - mid_end) <= std::abs(c.yc - dy - mid_end) ? c.yc + dy : c.yc - dy;
     m.radius = m.y_apex < c.yc ? c.R : -c.R;
     m.rms = f.rms;
     m.ok = true;
