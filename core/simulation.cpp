@@ -263,7 +263,11 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
   if constexpr (Law::enabled) rf2 = law.range() * law.range();
   if constexpr (WallForce::enabled) rw2 = wall.range() * wall.range();
   if constexpr (Viscosity::enabled) visc_solids = visc.acts_on_solids();
-  if constexpr (Iv::enabled) ri2 = iv.r2_max, iv_hard = iv.weight == InterfacialWeight::hard;
+  double iv_rho_max = kInf;  // contact-line scope: only liquid below this density
+  if constexpr (Iv::enabled) {
+    ri2 = iv.r2_max, iv_hard = iv.weight == InterfacialWeight::hard;
+    if (iv.contact_line_density > 0) iv_rho_max = iv.contact_line_density * scene_.material.rho0;
+  }
   const double c = eos_.c, h = h_;
   const long n = static_cast<long>(p_.size());
 #pragma omp parallel for schedule(dynamic, 256) \
@@ -284,6 +288,7 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
     // first_layer interfacial weight: nearest solid, weighted tangential slip.
     double iv_rmin2 = kInf, iv_sw = 0;
     V iv_swdv = V::Zero();
+    const double iv_r2 = rhoi < iv_rho_max ? ri2 : -1.0;  // -1: not interfacial
     cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
       for (std::uint32_t j = b; j < e; ++j) {
         const V dx = xi - p_.x[j];
@@ -320,7 +325,7 @@ void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
             acc += wall.coefficient(r2, p_.m[i], p_.m[j]) * dx;
         }
         if constexpr (Iv::enabled) {
-          if (r2 <= ri2 && p_.phase[j] == Phase::solid) {
+          if (r2 <= iv_r2 && p_.phase[j] == Phase::solid) {
             const V dv = vi - p_.v[j];
             const V dvt = dv - (dv.dot(dx) / r2) * dx;  // tangential part (Eq. 17)
             if (iv_hard) {

@@ -20,6 +20,12 @@
 //    <dv_t> the mean of dv_t over the solids within layer_zero, weighted
 //    (1 - r / layer_zero)^2, and s = 1 for a nearest solid r_min <= layer_full,
 //    falling linearly to 0 at layer_zero (the second layer sits near 2 L0).
+// Which liquid particles count as interfacial (scope): the whole wetted wall
+// (contact_line_density = 0, the paper as written), or only those near the
+// contact line: liquid whose summation density rho_i / rho0 is below
+// contact_line_density. Next to a wall the solids fill the kernel, so away from
+// the free surface rho_i / rho0 >= 1 (the pair force compresses the bulk by ~5 %);
+// within about a kernel radius (3 h) of the free surface it drops below 1.
 // Solid particles are kinematic in dca (prescribed velocity), so the reaction on
 // the solid changes no motion; it is the wall's drag, which probes may measure.
 #pragma once
@@ -45,9 +51,10 @@ struct InterfacialViscosity {
   double eta_star;
   double slip_length;
   double radius_over_L0, tolerance, area_over_L0, layer_full_over_L0, layer_zero_over_L0;
+  double contact_line_density;
   InterfacialWeight weight = InterfacialWeight::hard;
 
-  static constexpr std::array<ParamSpec<InterfacialViscosity>, 7> kParams{{
+  static constexpr std::array<ParamSpec<InterfacialViscosity>, 8> kParams{{
       {"eta_star", "Pa s", 0.0, 0.0, 1e3, false, false,
        "apparent interfacial viscosity (or give slip_length)", &InterfacialViscosity::eta_star},
       {"slip_length", "m", kInf, 0.0, kInf, false, false,
@@ -66,6 +73,9 @@ struct InterfacialViscosity {
       {"layer_zero_over_L0", "L0", 1.7, 0.0, 10.0, true, false,
        "first_layer weight: no force beyond this nearest-solid distance",
        &InterfacialViscosity::layer_zero_over_L0},
+      {"contact_line_density", "-", 0.0, 0.0, 2.0, false, false,
+       "scope: 0 = the whole wetted wall; > 0 = only liquid with rho / rho0 below this",
+       &InterfacialViscosity::contact_line_density},
   }};
 
   // Eq. 18 both ways (a = area_over_L0).
