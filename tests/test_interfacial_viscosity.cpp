@@ -85,6 +85,18 @@ TEST_CASE("InterfacialViscosity: first_layer weight does not depend on the stand
   CHECK(liquid_acc(pair_scene(0, 2.0 * kL0, 0.01, 0, iv)).norm() == 0.0);
 }
 
+TEST_CASE("InterfacialViscosity: contact-line scope acts only below its density",
+          "[interfacial]") {
+  // The isolated pair's liquid particle reads rho / rho0 = (1 + e^{-1/9}) / (9 pi)
+  // = 0.067 (two kernel values at h = 3 L0): inside a scope of 0.1, outside 0.05.
+  const double rho = (1 + std::exp(-1.0 / 9)) / (9 * M_PI);
+  REQUIRE(rho == Approx(0.0670).epsilon(1e-3));
+  const json in = {{"eta_star", 0.003}, {"contact_line_density", 0.1}};
+  const json out = {{"eta_star", 0.003}, {"contact_line_density", 0.05}};
+  CHECK(liquid_acc(pair_scene(0, kL0, 0.01, 0, in))[0] < 0);
+  CHECK(liquid_acc(pair_scene(0, kL0, 0.01, 0, out)).norm() == 0.0);
+}
+
 TEST_CASE("InterfacialViscosity: Eq. 18 converts both ways and is recorded", "[interfacial]") {
   const double Ls = 1e-4;
   const double es = InterfacialViscosity::eta_star_from_slip(kEta, kL0, Ls);
