@@ -16,6 +16,7 @@ add_library(dca_core
   probes/tube_probe.cpp
   simulation.cpp
   simulation_probes.cpp
+  simulation_solids.cpp
   run.cpp
   vtk_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)

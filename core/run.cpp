@@ -89,7 +89,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   const TubeProbeSpec tube_spec = scene_.tube_probe.value_or(with_defaults<TubeProbeSpec>());
   const double v_sub = scene_.substrate ? scene_.substrate->speed : 0.0;
   const double settle = scene_.substrate ? scene_.substrate->settle : 0.0;
-  std::vector<double> th, tl, tr, cav, vtv;  // kept samples
+  std::vector<double> th, tl, tr, cav, vtv, film;  // kept samples
   struct Contact {
     double t, yl, yr;
   };
@@ -126,6 +126,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       tl.push_back(m.theta_left);
       tr.push_back(m.theta_right);
       if (v_sub > 0) cav.push_back(ca), vtv.push_back(vt);
+      // Liquid on a wall above the fitted contact line: a film (left when receding).
+      film.push_back(
+          std::max(m.y_first_left - m.y_contact_left, m.y_first_right - m.y_contact_right));
     }
     res.samples.push_back({t_,
                            steps_,
@@ -234,6 +237,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       res.summary["ca"] = cav.empty() ? 0.0 : mean_error_autocorrelated(cav).mean;
       res.summary["v_t"] = vtv.empty() ? 0.0 : mean_error_autocorrelated(vtv).mean;
       res.summary["substrate_speed"] = v_sub;
+      res.summary["film_height"] = film.empty() ? nan : mean_error_autocorrelated(film).mean;
     } else if (scene_.slip_probe) {
       res.summary["slip_length_measured"] = st.n ? st.mean : nan;
       res.summary["slip_length_std"] = st.std;

@@ -143,5 +143,6 @@ TEST_CASE("CapillaryTube: a short run in each direction gives finite samples", "
     CHECK(r.summary.at("ca") > 0);
     CHECK(std::isfinite(r.summary.at("ca")));
     CHECK(r.summary.at("eta_star") == 0.003);
+    CHECK(std::isfinite(r.summary.at("film_height")));
   }
 }
