@@ -3,7 +3,7 @@
 
     reports/tube_table.py DIR [TAG ...]
 
-One row per (tag, substrate speed, eta*), advancing and receding side by side:
+One row per (tag, substrate speed, eta*), tags in the order given, advancing and receding side by side:
 theta_d +- its autocorrelation-aware standard error, Ca, steps and wall time.
 Reads the JSON files <tag>_<direction>_v<speed>_eta<eta>.json in DIR.
 """
@@ -32,7 +32,10 @@ def main():
             runs[(tag, v, eta, direction)] = json.load(open(f))
         except json.JSONDecodeError:
             print(f"skipping {f}: not complete JSON", file=sys.stderr)
-    keys = sorted({(t, v, e) for (t, v, e, _) in runs}, key=lambda k: (k[0], k[2], -k[1]))
+    # Rows in the order the tags were given (alphabetical without), then eta*, fastest first.
+    rank = {t: i for i, t in enumerate(tags)}
+    keys = sorted({(t, v, e) for (t, v, e, _) in runs},
+                  key=lambda k: (rank.get(k[0], 0), k[0], k[2], -k[1]))
     print("| option | v (mm/s) | η* (Pa·s) | adv θd (°) | adv Ca | rec θd (°) | rec Ca "
           "| steps adv / rec | wall s adv / rec |")
     print("|---|---|---|---|---|---|---|---|---|")

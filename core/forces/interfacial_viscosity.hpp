@@ -53,6 +53,7 @@ struct InterfacialViscosity {
   double radius_over_L0, tolerance, area_over_L0, layer_full_over_L0, layer_zero_over_L0;
   double contact_line_density;
   InterfacialWeight weight = InterfacialWeight::hard;
+  bool slip_given = false;  // the scene gave slip_length (recorded as given)
 
   static constexpr std::array<ParamSpec<InterfacialViscosity>, 8> kParams{{
       {"eta_star", "Pa s", 0.0, 0.0, 1e3, false, false,

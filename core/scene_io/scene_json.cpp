@@ -165,7 +165,7 @@ InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
   const bool has_eta = j.contains("eta_star"), has_ls = j.contains("slip_length");
   if (has_eta == has_ls)
     throw SceneError(path, "give exactly one of eta_star (Pa s) and slip_length (m)");
-  if (!has_eta) iv.eta_star = -1;  // marks "from slip_length"
+  iv.slip_given = has_ls;
   if (j.contains("weight")) {
     const std::string w = string_at(j["weight"], path + "/weight");
     if (w == "hard")
@@ -183,7 +183,7 @@ InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
 void finish_interfacial(Scene& s) {
   auto& iv = *s.forces.interfacial_viscosity;
   const double eta = s.material.eta, L0 = s.resolution.L0, a = iv.area_over_L0;
-  if (iv.eta_star < 0) {
+  if (iv.slip_given) {
     iv.eta_star = InterfacialViscosity::eta_star_from_slip(eta, L0, iv.slip_length, a);
   } else {
     iv.slip_length = InterfacialViscosity::slip_from_eta_star(eta, L0, iv.eta_star, a);
@@ -424,10 +424,10 @@ json scene_to_json(const Scene& s) {
   if (s.forces.laminar_viscosity)
     f["laminar_viscosity"] = params_to_json(*s.forces.laminar_viscosity);
   if (s.forces.interfacial_viscosity) {
-    // eta_star is written (it determines slip_length), so a round trip is exact.
+    // The quantity the scene gave is written, the other follows again on reading.
     const auto& iv = *s.forces.interfacial_viscosity;
     json o = params_to_json(iv);
-    o.erase("slip_length");
+    o.erase(iv.slip_given ? "eta_star" : "slip_length");
     o["weight"] = iv.weight == InterfacialWeight::hard ? "hard" : "first_layer";
     f["interfacial_viscosity"] = o;
   }
