@@ -82,6 +82,7 @@ class Simulation {
                           const Iv& iv);
   void start_solid_motion();
   void compute_virial_pressure();
+  V liquid_centroid() const;
   void compute_kernel_sum();
   template <class Weight>
   void kernel_sum(Weight weight, std::vector<double>& out);

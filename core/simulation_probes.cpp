@@ -60,6 +60,16 @@ DropletMeasurement Simulation<Dim>::measure_droplet() {
   return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
 }
 
+// The probes find their walls relative to the liquid's centre of mass.
+template <int Dim>
+typename Simulation<Dim>::V Simulation<Dim>::liquid_centroid() const {
+  V c = V::Zero();
+  double mass = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.phase[i] == Phase::liquid) c += p_.m[i] * p_.x[i], mass += p_.m[i];
+  return mass > 0 ? V(c / mass) : c;
+}
+
 template <int Dim>
 SessileMeasurement Simulation<Dim>::measure_sessile() {
   if constexpr (Dim != 2) {
@@ -67,10 +77,7 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
   } else {
     compute_kernel_sum();
     // The wall line: the top of the highest solid block below the liquid's centroid.
-    double yc = 0, mass = 0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      if (p_.phase[i] == Phase::liquid) yc += p_.m[i] * p_.x[i][1], mass += p_.m[i];
-    yc /= mass;
+    const double yc = liquid_centroid()[1];
     double y_wall = -kInf;
     for (const auto& reg : solids_) {
       const double top = reg.hi_now()[1];
@@ -93,10 +100,7 @@ SlipMeasurement Simulation<Dim>::measure_slip() {
   if constexpr (Dim != 2) {
     throw std::logic_error("the slip probe is 2D");
   } else {
-    double yc = 0, mass = 0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      if (p_.phase[i] == Phase::liquid) yc += p_.m[i] * p_.x[i][1], mass += p_.m[i];
-    yc /= mass;
+    const double yc = liquid_centroid()[1];
     // The walls: the nearest solid block below and above the liquid's centroid.
     const SolidRegion *bot = nullptr, *top = nullptr;
     for (const auto& reg : solids_) {
@@ -120,10 +124,7 @@ TubeMeasurement Simulation<Dim>::measure_tube() {
   if constexpr (Dim != 2) {
     throw std::logic_error("the tube probe is 2D");
   } else {
-    double xc = 0, mass = 0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
-      if (p_.phase[i] == Phase::liquid) xc += p_.m[i] * p_.x[i][0], mass += p_.m[i];
-    xc /= mass;
+    const double xc = liquid_centroid()[0];
     // The side walls: the nearest solid block left and right of the centroid.
     double xl = -kInf, xr = kInf;
     for (const auto& reg : solids_) {
@@ -149,6 +150,7 @@ template void Simulation<2>::compute_virial_pressure();
 template double Simulation<2>::neighbours_mean();
 template DropletMeasurement Simulation<2>::measure_droplet();
 template SessileMeasurement Simulation<2>::measure_sessile();
+template Simulation<2>::V Simulation<2>::liquid_centroid() const;
 template SlipMeasurement Simulation<2>::measure_slip();
 template TubeMeasurement Simulation<2>::measure_tube();
 template void Simulation<2>::write_vtk(const std::string&) const;

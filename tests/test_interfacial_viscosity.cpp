@@ -85,8 +85,7 @@ TEST_CASE("InterfacialViscosity: first_layer weight does not depend on the stand
   CHECK(liquid_acc(pair_scene(0, 2.0 * kL0, 0.01, 0, iv)).norm() == 0.0);
 }
 
-TEST_CASE("InterfacialViscosity: contact-line scope acts only below its density",
-          "[interfacial]") {
+TEST_CASE("InterfacialViscosity: contact-line scope acts only below its density", "[interfacial]") {
   // The isolated pair's liquid particle reads rho / rho0 = (1 + e^{-1/9}) / (9 pi)
   // = 0.067 (two kernel values at h = 3 L0): inside a scope of 0.1, outside 0.05.
   const double rho = (1 + std::exp(-1.0 / 9)) / (9 * M_PI);
