@@ -24,6 +24,24 @@ find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt() that never sets errno: otherwise every sqrt in a pair loop is a branch
+# to libm and the loop does not vectorise. Results are unchanged (dca never
+# reads errno from math functions).
+add_compile_options(-fno-math-errno)
+# The pair loops vectorise to the widest instructions of the machine that builds
+# them (AVX-512 on the EPYC this project is measured on). Results are then
+# reproducible per machine type and thread count; OFF builds portable binaries.
+option(DCA_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native DCA_HAS_MARCH_NATIVE)
+if(DCA_NATIVE AND DCA_HAS_MARCH_NATIVE)
+  add_compile_options(-march=native)
+  # GCC 12 warns inside its own avx512fintrin.h when Eigen uses AVX-512 (GCC
+  # bug 105593, a false positive); the warning says nothing about dca's code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(calibration)

@@ -14,6 +14,8 @@ add_library(dca_core
   probes/sessile_probe.cpp
   probes/slip_probe.cpp
   probes/tube_probe.cpp
+  pair_loops_double.cpp
+  pair_loops_float.cpp
   simulation.cpp
   simulation_probes.cpp
   simulation_solids.cpp
@@ -27,3 +29,8 @@ target_link_libraries(dca_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # scene_io: scene JSON <-> typed Scene, with validation by JSON path.
 add_library(dca_scene_io scene_io/scene_json.cpp scene_io/overrides.cpp)
 target_link_libraries(dca_scene_io PUBLIC dca_core nlohmann_json::nlohmann_json)
+# The pair loops compute every force in every lane and select (cond ? f : 0);
+# without this GCC refuses to speculate divisions in float and leaves the loop
+# scalar. No trap handlers are installed, so results are unchanged.
+set_source_files_properties(pair_loops_double.cpp pair_loops_float.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

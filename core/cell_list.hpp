@@ -3,32 +3,42 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/particles.hpp"
 
 namespace dca::core {
 
-// Cells are at least the search radius wide, so the neighbours of a particle lie
-// in the 3^Dim surrounding cells. build() reorders all particle fields by cell;
-// in 2D the three cells of one row are then one contiguous index range, so a
-// particle visits 3 ranges (9 in 3D).
+// Cells are radius / k wide (k = cells_per_radius, 1 or 2), so the neighbours of
+// a particle lie in the (2k+1)^Dim surrounding cells. build() reorders all
+// particle fields by cell; in 2D the 2k+1 cells of one row of that window are
+// then one contiguous index range. Half-radius cells (k = 2) cover 6.25 r^2
+// around a particle instead of 9 r^2, so fewer of the candidates tested lie
+// beyond the radius.
 template <int Dim>
 class CellList {
  public:
   using V = Vec<Dim>;
   using IVec = Eigen::Matrix<long, Dim, 1>;
+  using Range = std::pair<std::uint32_t, std::uint32_t>;
+  static constexpr int kMaxK = 2;
+  static constexpr int kMaxRanges = Dim == 1 ? 1 : (Dim == 2 ? 2 * kMaxK + 1 : 25);
 
   // Throws std::length_error when the particle cloud is too spread out for a
   // grid (a particle escaped); callers check the domain before.
-  void build(Particles<Dim>& p, double radius) {
+  void build(Particles<Dim>& p, double radius, int cells_per_radius = 2) {
+    if (cells_per_radius < 1 || cells_per_radius > kMaxK)
+      throw std::invalid_argument("cells_per_radius must be 1 or 2");
     radius_ = radius;
-    // Cells a hair wider than the radius: floor() of a rounded coordinate can
-    // then never put two points closer than the radius two cells apart.
-    inv_cell_ = 1.0 / (radius * (1.0 + 1e-9));
+    k_ = cells_per_radius;
+    // Cells a hair wider than radius / k: floor() of a rounded coordinate can
+    // then never put two points closer than the radius k + 1 cells apart.
+    inv_cell_ = k_ / (radius * (1.0 + 1e-9));
     const std::size_t n = p.size();
     V lo = V::Constant(0.0), hi = V::Constant(0.0);
     if (n > 0) {
@@ -61,31 +71,30 @@ class CellList {
   }
 
   double radius() const { return radius_; }
+  int cells_per_radius() const { return k_; }
+  const V& origin() const { return origin_; }
+  long cell_count() const { return static_cast<long>(cell_start_.size()) - 1; }
+  // Particles [first, second) lie in cell c.
+  Range cell_range(long c) const { return {cell_start_[c], cell_start_[c + 1]}; }
+
+  // The contiguous index ranges (one per row of the window) that hold every
+  // particle within the radius of any point of cell c; returns how many.
+  int neighbour_ranges(long c, std::array<Range, kMaxRanges>& out) const {
+    IVec cc;
+    for (int d = 0; d < Dim; ++d) {
+      cc[d] = c % dims_[d];
+      c /= dims_[d];
+    }
+    return window_ranges(cc, out);
+  }
 
   // Calls f(begin, end) for each contiguous index range that may hold
   // neighbours of a point at xi.
   template <class F>
   void for_each_range(const V& xi, F&& f) const {
-    const IVec c = cell_coord_clamped(xi);
-    IVec lo, hi;
-    for (int d = 0; d < Dim; ++d) {
-      lo[d] = std::max<long>(c[d] - 1, 0);
-      hi[d] = std::min<long>(c[d] + 1, dims_[d] - 1);
-    }
-    if constexpr (Dim == 1) {
-      f(cell_start_[lo[0]], cell_start_[hi[0] + 1]);
-    } else if constexpr (Dim == 2) {
-      for (long y = lo[1]; y <= hi[1]; ++y) {
-        const long row = y * dims_[0];
-        f(cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]);
-      }
-    } else {
-      for (long z = lo[2]; z <= hi[2]; ++z)
-        for (long y = lo[1]; y <= hi[1]; ++y) {
-          const long row = (z * dims_[1] + y) * dims_[0];
-          f(cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]);
-        }
-    }
+    std::array<Range, kMaxRanges> r;
+    const int n = window_ranges(cell_coord(xi), r);
+    for (int k = 0; k < n; ++k) f(r[k].first, r[k].second);
   }
 
   // Calls f(j, r2) for every particle j (including i itself) within the radius.
@@ -101,7 +110,35 @@ class CellList {
     });
   }
 
+  std::size_t bytes() const {
+    return cell_of_.capacity() * sizeof(long) +
+           (cell_start_.capacity() + fill_.capacity() + order_.capacity()) * sizeof(std::uint32_t);
+  }
+
  private:
+  int window_ranges(const IVec& c, std::array<Range, kMaxRanges>& out) const {
+    IVec lo, hi;
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = std::max<long>(c[d] - k_, 0);
+      hi[d] = std::min<long>(c[d] + k_, dims_[d] - 1);
+    }
+    int n = 0;
+    if constexpr (Dim == 1) {
+      out[n++] = {cell_start_[lo[0]], cell_start_[hi[0] + 1]};
+    } else if constexpr (Dim == 2) {
+      for (long y = lo[1]; y <= hi[1]; ++y) {
+        const long row = y * dims_[0];
+        out[n++] = {cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]};
+      }
+    } else {
+      for (long z = lo[2]; z <= hi[2]; ++z)
+        for (long y = lo[1]; y <= hi[1]; ++y) {
+          const long row = (z * dims_[1] + y) * dims_[0];
+          out[n++] = {cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]};
+        }
+    }
+    return n;
+  }
   IVec cell_coord(const V& xi) const {
     IVec c;
     for (int d = 0; d < Dim; ++d)
@@ -109,7 +146,6 @@ class CellList {
                         dims_[d] - 1);
     return c;
   }
-  IVec cell_coord_clamped(const V& xi) const { return cell_coord(xi); }
   long flat(const IVec& c) const {
     long k = c[Dim - 1];
     for (int d = Dim - 2; d >= 0; --d) k = k * dims_[d] + c[d];
@@ -117,6 +153,7 @@ class CellList {
   }
 
   double radius_ = 0.0, inv_cell_ = 0.0;
+  int k_ = 2;
   V origin_ = V::Zero();
   IVec dims_ = IVec::Ones();
   std::vector<long> cell_of_;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/fast_exp.hpp"
+
 namespace dca::core {
 
 // Gaussian kernel, Eq. 7 of Bao et al. (arXiv:1804.02770):
@@ -24,7 +26,7 @@ struct GaussianKernel {
     if constexpr (Dim == 3) return 1.0 / (std::pow(std::numbers::pi, 1.5) * h * h * h);
   }
   // W at squared distance r2 (caller guarantees r2 < support^2).
-  double w(double r2) const { return sigma() * std::exp(-r2 / (h * h)); }
+  double w(double r2) const { return sigma() * fast_exp(-r2 / (h * h)); }
   // (dW/dr)/r, so that grad_i W_ij = dwdr_over_r * (x_i - x_j).
   double dwdr_over_r(double r2) const { return -2.0 / (h * h) * w(r2); }
 };
@@ -45,22 +47,19 @@ struct CubicSplineKernel {
     if constexpr (Dim == 2) return 10.0 / (7.0 * std::numbers::pi * h * h);
     if constexpr (Dim == 3) return 1.0 / (std::numbers::pi * h * h * h);
   }
-  static double shape(double q) {
-    if (q <= 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q <= 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
+  // Written as selects, not branches, so that a loop over pairs vectorises.
+  template <class R>
+  static R shape(R q) {
+    const R t = R(2) - q;
+    const R inner = R(1) - R(1.5) * q * q + R(0.75) * q * q * q, outer = R(0.25) * t * t * t;
+    return q <= R(1) ? inner : (q <= R(2) ? outer : R(0));
   }
   // d shape / dq
-  static double dshape(double q) {
-    if (q <= 1.0) return -3.0 * q + 2.25 * q * q;
-    if (q <= 2.0) {
-      const double t = 2.0 - q;
-      return -0.75 * t * t;
-    }
-    return 0.0;
+  template <class R>
+  static R dshape(R q) {
+    const R t = R(2) - q;
+    const R inner = R(-3) * q + R(2.25) * q * q, outer = R(-0.75) * t * t;
+    return q <= R(1) ? inner : (q <= R(2) ? outer : R(0));
   }
   double w_r(double r) const { return sigma() * shape(r / h); }
   double dwdr(double r) const { return sigma() * dshape(r / h) / h; }

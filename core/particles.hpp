@@ -67,6 +67,11 @@ struct Particles {
     });
   }
 
+  std::size_t scratch_bytes() const {
+    return s_vec_.capacity() * sizeof(V) + s_dbl_.capacity() * sizeof(double) +
+           s_phase_.capacity() * sizeof(Phase) + s_id_.capacity() * sizeof(std::uint32_t);
+  }
+
   std::size_t count(Phase ph) const {
     std::size_t n = 0;
     for (auto q : phase) n += (q == ph);

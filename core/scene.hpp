@@ -55,6 +55,20 @@ struct KernelSpec {
   }};
 };
 
+// Speed levers of the pair loops (bench/README.md has their measured cost and
+// error). cells_per_radius changes only the order of summation; pair_precision
+// "float" evaluates the pair terms in single precision (positions relative to
+// the grid origin) and accumulates each particle's sums in float too.
+enum class Precision { double_, float_ };
+struct NumericsSpec {
+  double cells_per_radius;
+  Precision pair_precision = Precision::double_;
+  static constexpr std::array<ParamSpec<NumericsSpec>, 1> kParams{{
+      {"cells_per_radius", "-", 2.0, 1.0, 2.0, false, true,
+       "neighbour cells per search radius (1: cells of the radius, 2: of half of it)",
+       &NumericsSpec::cells_per_radius},
+  }};
+};
 struct PairForceSpec {
   PairLaw law;  // holds the law's own declared parameters
   PairStrengths strengths;
@@ -190,6 +204,7 @@ struct Scene {
   Material material = with_defaults<Material>();
   Resolution resolution = with_defaults<Resolution>();
   KernelSpec kernel = with_defaults<KernelSpec>();
+  NumericsSpec numerics = with_defaults<NumericsSpec>();
   DensityMethod density = DensityMethod::summation;
   Forces forces;
   std::vector<Block> blocks;

@@ -7,7 +7,6 @@
 #include <deque>
 
 #include "core/errors.hpp"
-#include "core/forces/pressure_gradient.hpp"
 
 namespace dca::core {
 
@@ -58,7 +57,23 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
       std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
   if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
     search_radius_ = std::max(search_radius_, iv->range());
+  single_ = scene.numerics.pair_precision == Precision::float_;
+  setup_.h = h_;
+  setup_.support = kernel_.support();
+  setup_.sigma = kernel_.sigma();
+  setup_.c = eos_.c;
+  for (int d = 0; d < Dim; ++d) setup_.gravity[d] = gravity_[d];
+  setup_.alpha = alpha_;
+  setup_.iv_rho_max = kInf;
+  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
+    if (iv->contact_line_density > 0)
+      setup_.iv_rho_max = iv->contact_line_density * scene.material.rho0;
+  setup_.threads = threads();
   build_particles();
+  setup_.pressure = !scene.forces.pressure ? PressureMode::off
+                    : (solids_.empty() || scene.forces.wall_pressure == WallPressure::symmetric)
+                        ? PressureMode::symmetric
+                        : PressureMode::mirror;
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
 
@@ -85,14 +100,58 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
 }
 
 template <int Dim>
-void Simulation<Dim>::refresh() {
-  cells_.build(p_, search_radius_);
-  if (scene_.density == DensityMethod::summation) compute_density();
+int Simulation<Dim>::threads() const {
+  return scene_.threads ? static_cast<int>(scene_.threads) : omp_get_max_threads();
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+// One neighbour sort, then the density and force loops on packed copies.
+template <int Dim>
+template <class Real>
+void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
+  auto t0 = Clock::now();
+  cells_.build(p_, search_radius_, static_cast<int>(scene_.numerics.cells_per_radius));
+  q.pack_kinematics(p_, cells_.origin());
+  times_.neighbours += seconds_since(t0);
+  t0 = Clock::now();
+  if (density) density_loop(cells_, q, setup_, p_.rho);
   compute_pressure();
-  compute_accelerations();
+  q.pack_pressure(p_);
+  times_.density += seconds_since(t0);
+  t0 = Clock::now();
+  force_loop(cells_, q, setup_, law_, visc_, wall_, interfacial_, p_.a);
+  times_.forces += seconds_since(t0);
+}
+
+template <int Dim>
+void Simulation<Dim>::refresh() {
+  const bool density = scene_.density == DensityMethod::summation;
+  if (single_)
+    pair_loops(packed_f_, density);
+  else
+    pair_loops(packed_d_, density);
   // The time-step limits need the speeds and accelerations of this state, also
   // before the first step (the fixed-dt check) and after edits by a caller.
   update_maxima();
+}
+
+template <int Dim>
+std::size_t Simulation<Dim>::bytes() const {
+  std::size_t b = 0;
+  const auto& p = p_;
+  b += (p.x.capacity() + p.v.capacity() + p.a.capacity()) * sizeof(V);
+  b += (p.m.capacity() + p.rho.capacity() + p.p.capacity() + p.p_vir.capacity() +
+        p.ksum.capacity() + drho_.capacity()) *
+       sizeof(double);
+  b += p.phase.capacity() * sizeof(Phase) + p.id.capacity() * sizeof(std::uint32_t);
+  b += p.scratch_bytes();
+  return b + cells_.bytes() + packed_d_.bytes() + packed_f_.bytes();
 }
 
 template <int Dim>
@@ -113,8 +172,7 @@ template <class Weight>
 void Simulation<Dim>::kernel_sum(Weight weight, std::vector<double>& out) {
   const double rc2 = kernel_.support() * kernel_.support();
   const long n = static_cast<long>(p_.size());
-#pragma omp parallel for schedule(static) \
-    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(threads())
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i];
     double sum = 0;
@@ -129,17 +187,11 @@ void Simulation<Dim>::kernel_sum(Weight weight, std::vector<double>& out) {
 }
 
 template <int Dim>
-void Simulation<Dim>::compute_density() {
-  kernel_sum([&](std::uint32_t j) { return p_.m[j]; }, p_.rho);
-}
-
-template <int Dim>
 void Simulation<Dim>::advance_density(double dt) {
   const double rc2 = kernel_.support() * kernel_.support();
   const long n = static_cast<long>(p_.size());
   drho_.resize(p_.size());
-#pragma omp parallel for schedule(static) \
-    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
+#pragma omp parallel for schedule(static) num_threads(threads())
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i], vi = p_.v[i];
     double rate = 0;
@@ -165,116 +217,6 @@ void Simulation<Dim>::compute_pressure() {
     const double pr = eos_.pressure(p_.rho[i]);
     p_.p[i] = (p_.phase[i] == Phase::solid && pr < 0.0) ? 0.0 : pr;
   }
-}
-
-template <int Dim>
-template <int PressureMode, class Law, class Viscosity, class WallForce, class Iv>
-void Simulation<Dim>::accelerations_loop(const Law& law, const Viscosity& visc,
-                                         const WallForce& wall, const Iv& iv) {
-  constexpr bool kMorris = std::is_same_v<Viscosity, MorrisViscosity>;
-  const double rk2 = kernel_.support() * kernel_.support();
-  double rf2 = 0, rw2 = 0, ri2 = 0;
-  bool visc_solids = true, iv_hard = true;
-  if constexpr (Law::enabled) rf2 = law.range() * law.range();
-  if constexpr (WallForce::enabled) rw2 = wall.range() * wall.range();
-  if constexpr (Viscosity::enabled) visc_solids = visc.acts_on_solids();
-  double iv_rho_max = kInf;  // contact-line scope: only liquid below this density
-  if constexpr (Iv::enabled) {
-    ri2 = iv.r2_max, iv_hard = iv.weight == InterfacialWeight::hard;
-    if (iv.contact_line_density > 0) iv_rho_max = iv.contact_line_density * scene_.material.rho0;
-  }
-  const double c = eos_.c, h = h_;
-  const long n = static_cast<long>(p_.size());
-#pragma omp parallel for schedule(dynamic, 256) \
-    num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
-  for (long i = 0; i < n; ++i) {
-    if (p_.phase[i] != Phase::liquid) {
-      p_.a[i] = V::Zero();
-      continue;
-    }
-    const V xi = p_.x[i], vi = p_.v[i];
-    const double rhoi = p_.rho[i], pri = p_.p[i] / (rhoi * rhoi), inv_mi = 1.0 / p_.m[i];
-    // Against a solid the liquid sees its own pressure mirrored, floored at zero:
-    // the wall pushes back but never pulls liquid in through a negative pressure
-    // (MODEL.md: mirroring the full negative pressure sucked liquid through).
-    const double pri_wall = 2.0 * std::max(p_.p[i], 0.0) / (rhoi * rhoi);
-    const Phase phi = p_.phase[i];
-    V acc = gravity_;
-    // first_layer interfacial weight: nearest solid, weighted tangential slip.
-    double iv_rmin2 = kInf, iv_sw = 0;
-    V iv_swdv = V::Zero();
-    const double iv_r2 = rhoi < iv_rho_max ? ri2 : -1.0;  // -1: not interfacial
-    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
-      for (std::uint32_t j = b; j < e; ++j) {
-        const V dx = xi - p_.x[j];
-        const double r2 = dx.squaredNorm();
-        if (r2 == 0.0) continue;  // self
-        if (r2 < rk2) {
-          const double gw = kernel_.dwdr_over_r(r2);
-          double s = 0;
-          if constexpr (PressureMode == kPressureLiquid) {
-            s = PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
-          } else if constexpr (PressureMode == kPressureWithSolids) {
-            s = p_.phase[j] == Phase::solid
-                    ? pri_wall
-                    : PressureGradient::coefficient(pri, p_.p[j], p_.rho[j]);
-          }
-          if constexpr (Viscosity::enabled) {
-            if (visc_solids || p_.phase[j] != Phase::solid) {
-              if constexpr (kMorris)
-                acc += visc.coefficient(r2, h, gw, p_.m[j], rhoi, p_.rho[j]) * (vi - p_.v[j]);
-              else
-                s += visc.pi((vi - p_.v[j]).dot(dx), r2, h, c, 0.5 * (rhoi + p_.rho[j]));
-            }
-          }
-          acc -= (p_.m[j] * s * gw) * dx;
-        }
-        if constexpr (Law::enabled) {
-          if (r2 < rf2) {
-            const double r = std::sqrt(r2);
-            acc += (alpha_.of(phi, p_.phase[j]) * law.f(r) * inv_mi / r) * dx;
-          }
-        }
-        if constexpr (WallForce::enabled) {
-          if (r2 < rw2 && p_.phase[j] == Phase::solid)
-            acc += wall.coefficient(r2, p_.m[i], p_.m[j]) * dx;
-        }
-        if constexpr (Iv::enabled) {
-          if (r2 <= iv_r2 && p_.phase[j] == Phase::solid) {
-            const V dv = vi - p_.v[j];
-            const V dvt = dv - (dv.dot(dx) / r2) * dx;  // tangential part (Eq. 17)
-            if (iv_hard) {
-              acc -= (iv.coef * inv_mi) * dvt;
-            } else {
-              const double w = iv.pair_weight(std::sqrt(r2));
-              iv_sw += w;
-              iv_swdv += w * dvt;
-              iv_rmin2 = std::min(iv_rmin2, r2);
-            }
-          }
-        }
-      }
-    });
-    if constexpr (Iv::enabled) {
-      if (!iv_hard && iv_sw > 0)
-        acc -= (iv.coef * inv_mi * iv.layer_factor(std::sqrt(iv_rmin2)) / iv_sw) * iv_swdv;
-    }
-    p_.a[i] = acc;
-  }
-}
-
-template <int Dim>
-void Simulation<Dim>::compute_accelerations() {
-  std::visit(
-      [&](const auto& law, const auto& visc, const auto& wall, const auto& iv) {
-        if (!scene_.forces.pressure)
-          accelerations_loop<kPressureOff>(law, visc, wall, iv);
-        else if (solids_.empty() || scene_.forces.wall_pressure == WallPressure::symmetric)
-          accelerations_loop<kPressureLiquid>(law, visc, wall, iv);
-        else
-          accelerations_loop<kPressureWithSolids>(law, visc, wall, iv);
-      },
-      law_, visc_, wall_, interfacial_);
 }
 
 template <int Dim>
@@ -307,6 +249,7 @@ template <int Dim>
 bool Simulation<Dim>::step() {
   start_solid_motion();
   dt_ = scene_.time.dt > 0 ? scene_.time.dt : dt_limits().min();
+  auto t0 = Clock::now();
   const double half = 0.5 * dt_;
   const long n = static_cast<long>(p_.size());
   for (auto& reg : solids_) reg.offset += dt_ * reg.factor * reg.v;
@@ -315,17 +258,24 @@ bool Simulation<Dim>::step() {
     p_.x[i] += dt_ * p_.v[i];  // solids move with their prescribed velocity
   }
   // Positions must be finite and inside before the grid is built on them.
-  if (!check_state(fail_reason_, fail_detail_)) return false;
+  const bool inside = check_state(fail_reason_, fail_detail_);
+  times_.integration += seconds_since(t0);
+  if (!inside) return false;
   if (scene_.density == DensityMethod::continuity) {
-    cells_.build(p_, search_radius_);
+    t0 = Clock::now();
+    cells_.build(p_, search_radius_, static_cast<int>(scene_.numerics.cells_per_radius));
     advance_density(dt_);  // x^{n+1} with v^{n+1/2}
+    times_.density += seconds_since(t0);
   }
   refresh();
+  t0 = Clock::now();
   for (long i = 0; i < n; ++i)
     if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
   t_ += dt_;
   ++steps_;
-  return check_state(fail_reason_, fail_detail_);
+  const bool ok = check_state(fail_reason_, fail_detail_);
+  times_.integration += seconds_since(t0);
+  return ok;
 }
 
 template <int Dim>

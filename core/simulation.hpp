@@ -13,6 +13,8 @@
 #include "core/forces/tait_eos.hpp"
 #include "core/forces/wall_repulsion.hpp"
 #include "core/kernels.hpp"
+#include "core/packed_particles.hpp"
+#include "core/pair_loops.hpp"
 #include "core/particles.hpp"
 #include "core/probes/droplet_probe.hpp"
 #include "core/probes/sessile_probe.hpp"
@@ -26,6 +28,12 @@ namespace dca::core {
 struct TimeStepLimits {
   double sound, force, viscous;
   double min() const { return std::min(sound, std::min(force, viscous)); }
+};
+
+// Wall seconds spent in each phase of the steps so far (refresh() included).
+struct PhaseTimes {
+  double neighbours = 0, density = 0, forces = 0, integration = 0, probes = 0;
+  double total() const { return neighbours + density + forces + integration + probes; }
 };
 
 template <int Dim>
@@ -53,6 +61,10 @@ class Simulation {
   const std::vector<std::string>& warnings() const { return warnings_; }
   // Mean number of other particles within the kernel cut-off (self excluded).
   double neighbours_mean();
+  const PhaseTimes& phase_times() const { return times_; }
+  PhaseTimes& phase_times() { return times_; }  // run() adds its probe time
+  // Bytes held by the particle data, the cell list and the packed loop copies.
+  std::size_t bytes() const;
 
   // Recomputes density, pressure and accelerations for the current positions
   // (after a caller edited particles, e.g. in tests).
@@ -66,20 +78,15 @@ class Simulation {
   void write_vtk(const std::string& path) const;
 
  private:
-  using Visc = std::variant<NoViscosity, MonaghanViscosity, MorrisViscosity>;
-  using Wall = std::variant<NoWallForce, MonaghanKajtarWall>;
-  using Interfacial = std::variant<NoInterfacialViscosity, InterfacialViscosity>;
+  using Visc = BulkViscosity;
+  using Wall = WallForce;
+  using Interfacial = InterfacialForce;
   void build_particles();
-  void compute_density();
   void compute_pressure();
   void advance_density(double dt);
-  void compute_accelerations();
-  // The pressure term's variant, fixed per run: off (tests), liquid only, or
-  // with solids (mirrored wall pressure), so scenes without walls pay nothing.
-  static constexpr int kPressureOff = 0, kPressureLiquid = 1, kPressureWithSolids = 2;
-  template <int PressureMode, class Law, class Viscosity, class WallForce, class Iv>
-  void accelerations_loop(const Law& law, const Viscosity& visc, const WallForce& wall,
-                          const Iv& iv);
+  template <class Real>
+  void pair_loops(PackedParticles<Dim, Real>& q, bool density);
+  int threads() const;
   void start_solid_motion();
   void compute_virial_pressure();
   V liquid_centroid() const;
@@ -100,6 +107,11 @@ class Simulation {
   Wall wall_;
   Interfacial interfacial_;
   V gravity_ = V::Zero();
+  PairLoopSetup setup_;
+  PackedParticles<Dim, double> packed_d_;
+  PackedParticles<Dim, float> packed_f_;
+  bool single_ = false;  // pair loops in float (/numerics/pair_precision)
+  PhaseTimes times_;
   std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;
   double t_ = 0, dt_ = 0;

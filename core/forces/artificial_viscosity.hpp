@@ -38,10 +38,13 @@ struct MonaghanViscosity {
   bool acts_on_solids() const { return solid_pairs != 0.0; }
 
   // Pi_ij for one pair; the caller passes the pair averages cbar and rhobar.
-  double pi(double vx, double r2, double h, double cbar, double rhobar) const {
-    if (vx >= 0.0) return 0.0;
-    const double mu = h * vx / (r2 + 0.01 * h * h);
-    return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  // One division per pair (with m = mu / rhobar, Pi = -alpha cbar m + beta m^2 rhobar):
+  // divisions are the slowest vector instructions in the pair loop.
+  template <class R>
+  R pi(R vx, R r2, R h, R cbar, R rhobar) const {
+    const R m = h * vx / ((r2 + R(0.01) * h * h) * rhobar);
+    const R value = (-R(alpha) * cbar + R(beta) * m * rhobar) * m;
+    return vx < R(0) ? value : R(0);
   }
   // Effective kinematic viscosity used for the viscous time-step limit.
   double nu_effective(double h, double c) const { return alpha * h * c / 8.0; }

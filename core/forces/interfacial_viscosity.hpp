@@ -102,8 +102,9 @@ struct InterfacialViscosity {
   }
   double range() const { return std::sqrt(r2_max); }
   // first_layer: pair weight and the layer factor s(r_min).
-  double pair_weight(double r) const {
-    const double t = 1.0 - r / zero;
+  template <class R>
+  R pair_weight(R r) const {
+    const R t = R(1) - r / R(zero);
     return t * t;
   }
   double layer_factor(double r_min) const {

@@ -29,9 +29,9 @@ struct MorrisViscosity {
   void prepare(double material_eta) { eta = material_eta; }
   bool acts_on_solids() const { return solid_pairs != 0.0; }
   // Coefficient s with a_i += s * v_ij for one pair; dwdr_over_r = W'(r) / r.
-  double coefficient(double r2, double h, double dwdr_over_r, double mj, double rhoi,
-                     double rhoj) const {
-    return mj * 2.0 * eta / (rhoi * rhoj) * dwdr_over_r * r2 / (r2 + 0.01 * h * h);
+  template <class R>
+  R coefficient(R r2, R h, R dwdr_over_r, R mj, R rhoi, R rhoj) const {
+    return mj * R(2 * eta) / (rhoi * rhoj) * dwdr_over_r * r2 / (r2 + R(0.01) * h * h);
   }
   double nu_effective(double rho0) const { return eta / rho0; }
 };

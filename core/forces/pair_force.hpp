@@ -19,6 +19,10 @@ struct NoPairForce {
   static constexpr const char* kName = "none";
   double range() const { return 0.0; }
   double f(double) const { return 0.0; }
+  template <class R>
+  R f_over_r(R) const {
+    return R(0);
+  }
 };
 
 using PairLaw = std::variant<NoPairForce, TartakovskyPanchenko, PaperPotential, LiuMeakinHuang>;

@@ -43,9 +43,16 @@ struct LiuMeakinHuang {
     scale = S / L0;
   }
   double range() const { return 2.0 * (h1 > h2 ? h1 : h2); }
-  double f(double r) const {
+  double f(double r) const { return f_t(r); }
+  template <class R>
+  R f_t(R r) const {
     using W = CubicSplineKernel<2>;
-    return scale * (amp * W::shape(r / h1) - W::shape(r / h2));
+    return R(scale) * (R(amp) * W::shape(r / R(h1)) - W::shape(r / R(h2)));
+  }
+  template <class R>
+  R f_over_r(R r2) const {
+    const R r = std::sqrt(r2);
+    return f_t(r) / r;
   }
 };
 

@@ -40,9 +40,16 @@ struct PaperPotential {
   }
   double range() const { return 2.0 * (h1 > h2 ? h1 : h2); }
   // Force per unit alpha (1/m), positive = repulsive.
-  double f(double r) const {
+  double f(double r) const { return f_t(r); }
+  template <class R>
+  R f_t(R r) const {
     using S = CubicSplineKernel<2>;
-    return -(C * S::dshape(r / h1) / h1 - D * S::dshape(r / h2) / h2);
+    return -(R(C) * S::dshape(r / R(h1)) / R(h1) - R(D) * S::dshape(r / R(h2)) / R(h2));
+  }
+  template <class R>
+  R f_over_r(R r2) const {
+    const R r = std::sqrt(r2);
+    return f_t(r) / r;
   }
 };
 

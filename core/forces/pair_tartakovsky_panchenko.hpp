@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/fast_exp.hpp"
 #include "core/params.hpp"
 
 namespace dca::core {
@@ -52,9 +53,15 @@ struct TartakovskyPanchenko {
     scale = S / L0;
   }
   double range() const { return rc; }
-  double f(double r) const {
-    const double r2 = r * r;
-    return scale * (amp * std::exp(-r2 * inv2e0) - std::exp(-r2 * inv2e) - shift);
+  double f(double r) const { return f_r2(r * r); }
+  template <class R>
+  R f_r2(R r2) const {
+    return R(scale) * (R(amp) * fast_exp(-r2 * R(inv2e0)) - fast_exp(-r2 * R(inv2e)) - R(shift));
+  }
+  // f(r) / r from r^2, the form the pair loop needs.
+  template <class R>
+  R f_over_r(R r2) const {
+    return f_r2(r2) / std::sqrt(r2);
   }
 };
 

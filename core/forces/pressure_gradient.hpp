@@ -6,9 +6,11 @@
 namespace dca::core {
 
 struct PressureGradient {
-  // Coefficient s such that the pair contributes -m_j * s * grad_i W_ij.
-  static double coefficient(double p_over_rho2_i, double p_j, double rho_j) {
-    return p_over_rho2_i + p_j / (rho_j * rho_j);
+  // Coefficient s such that the pair contributes -m_j * s * grad_i W_ij, from
+  // the per-particle terms P/rho^2 (computed once per particle, not per pair).
+  template <class R>
+  static R coefficient(R p_over_rho2_i, R p_over_rho2_j) {
+    return p_over_rho2_i + p_over_rho2_j;
   }
 };
 

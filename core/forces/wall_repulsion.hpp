@@ -44,12 +44,13 @@ struct MonaghanKajtarWall {
   }
   double range() const { return 2.0 * hw; }
   // Coefficient s with a_i += s * x_ij.
-  double coefficient(double r2, double mi, double mj) const {
-    const double q = std::sqrt(r2) * inv_hw;
-    if (q >= 2.0) return 0.0;
-    const double t = 2.0 - q, t2 = t * t;
-    const double w = (1.0 + 2.5 * q + 2.0 * q * q) * t2 * t2 * t / 32.0;
-    return k_over_beta * w / r2 * 2.0 * mj / (mi + mj);
+  template <class R>
+  R coefficient(R r2, R mi, R mj) const {
+    const R q = std::sqrt(r2) * R(inv_hw);
+    const R t = R(2) - q, t2 = t * t;
+    const R w = (R(1) + R(2.5) * q + R(2) * q * q) * t2 * t2 * t / R(32);
+    const R value = R(k_over_beta) * w / r2 * R(2) * mj / (mi + mj);
+    return q < R(2) ? value : R(0);
   }
 };
 

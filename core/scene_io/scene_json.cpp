@@ -89,7 +89,7 @@ void finish_interfacial(Scene& s) {
 Scene parse_scene(const json& j) {
   check_keys(j, "",
              {"name", "description", "dimension", "material", "resolution", "kernel", "density",
-              "forces", "geometry", "time", "probes", "stop", "output", "threads", "substrate"});
+              "forces", "geometry", "time", "probes", "stop", "output", "threads", "substrate", "numerics"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
@@ -114,6 +114,19 @@ Scene parse_scene(const json& j) {
       s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
     if (s.kernel.type != "gaussian")
       throw SceneError("/kernel/type", "unknown kernel '" + s.kernel.type + "'; known: gaussian");
+  }
+  if (j.contains("numerics")) {
+    s.numerics = parse_params<NumericsSpec>(j["numerics"], "/numerics", {"pair_precision"});
+    if (j["numerics"].contains("pair_precision")) {
+      const std::string pr = string_at(j["numerics"]["pair_precision"], "/numerics/pair_precision");
+      if (pr == "double")
+        s.numerics.pair_precision = Precision::double_;
+      else if (pr == "float")
+        s.numerics.pair_precision = Precision::float_;
+      else
+        throw SceneError("/numerics/pair_precision",
+                         "unknown precision '" + pr + "'; allowed: double, float");
+    }
   }
   if (j.contains("density")) {
     const std::string d = string_at(j["density"], "/density");
@@ -304,6 +317,9 @@ json scene_to_json(const Scene& s) {
   j["resolution"] = params_to_json(s.resolution);
   j["kernel"] = params_to_json(s.kernel);
   j["kernel"]["type"] = s.kernel.type;
+  j["numerics"] = params_to_json(s.numerics);
+  j["numerics"]["pair_precision"] =
+      s.numerics.pair_precision == Precision::float_ ? "float" : "double";
   j["density"] = s.density == DensityMethod::summation ? "summation" : "continuity";
   json f = json::object();
   if (s.forces.pressure)

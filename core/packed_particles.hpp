@@ -1,0 +1,64 @@
+// The particle fields the pair loops read, one flat array per component in the
+// loop's precision (double, or float where a scene asks for it), refreshed from
+// Particles after each neighbour sort. Flat arrays let a loop over a neighbour
+// range vectorise; per-particle terms (P/rho^2, the wall pressure) are computed
+// here once instead of once per pair.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace dca::core {
+
+template <int Dim, class Real>
+struct PackedParticles {
+  std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`, so float keeps digits
+  std::vector<Real> m, rho, pr, pw, solid;  // pr = P/rho^2; pw = 2 max(P,0)/rho^2; solid: 0 or 1
+  Vec<Dim> origin = Vec<Dim>::Zero();
+
+  // The pair loops round each neighbour range up to whole vectors and mask the
+  // lanes past its end, so they may read up to kPad entries past the last
+  // particle: the arrays carry that many inert entries (far away, massless).
+  static constexpr std::size_t kPad = 16;
+  void resize(std::size_t n) {
+    const std::size_t np = n + kPad;
+    for (int d = 0; d < Dim; ++d) x[d].assign(np, Real(1e15)), v[d].assign(np, Real(0));
+    m.assign(np, Real(0)), rho.assign(np, Real(1)), pr.assign(np, Real(0));
+    pw.assign(np, Real(0)), solid.assign(np, Real(0));
+  }
+  // Positions, velocities, masses and phases: after every sort and drift.
+  void pack_kinematics(const Particles<Dim>& p, const Vec<Dim>& o) {
+    origin = o;
+    const std::size_t n = p.size();
+    if (m.size() != n + kPad) resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        x[d][i] = static_cast<Real>(p.x[i][d] - o[d]);
+        v[d][i] = static_cast<Real>(p.v[i][d]);
+      }
+      m[i] = static_cast<Real>(p.m[i]);
+      solid[i] = p.phase[i] == Phase::solid ? Real(1) : Real(0);
+    }
+  }
+  // Density and pressure terms: after the density and the EOS.
+  void pack_pressure(const Particles<Dim>& p) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = p.rho[i], inv = 1.0 / (r * r);
+      rho[i] = static_cast<Real>(r);
+      pr[i] = static_cast<Real>(p.p[i] * inv);
+      pw[i] = static_cast<Real>(2.0 * (p.p[i] > 0.0 ? p.p[i] : 0.0) * inv);
+    }
+  }
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for (int d = 0; d < Dim; ++d) b += (x[d].capacity() + v[d].capacity()) * sizeof(Real);
+    b += (m.capacity() + rho.capacity() + pr.capacity() + pw.capacity() + solid.capacity()) *
+         sizeof(Real);
+    return b;
+  }
+};
+
+}  // namespace dca::core
