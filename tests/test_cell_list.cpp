@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -50,15 +51,50 @@ Pairs cell_pairs(const Particles<Dim>& p, const CellList<Dim>& cl, std::size_t& 
   return out;
 }
 
+// The pair loops visit, for each cell, the particles of its neighbour_ranges():
+// every neighbour of every particle in the cell must lie in one of them, once.
+template <int Dim>
+void check_cell_ranges(const Particles<Dim>& p, const CellList<Dim>& cl, double radius) {
+  bool ok = true;
+  std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+  for (long c = 0; c < cl.cell_count(); ++c) {
+    const auto [cb, ce] = cl.cell_range(c);
+    if (cb == ce) continue;
+    const int nr = cl.neighbour_ranges(c, ranges);
+    for (std::uint32_t i = cb; i < ce; ++i)
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        int hits = 0;
+        for (int r = 0; r < nr; ++r) hits += j >= ranges[r].first && j < ranges[r].second;
+        if ((p.x[i] - p.x[j]).squaredNorm() < radius * radius) ok = ok && hits == 1;
+        ok = ok && hits <= 1;  // ranges never overlap
+      }
+  }
+  CHECK(ok);
+}
+
+template <int Dim>
+void check_against_brute_force(Particles<Dim>& p, double radius, int cells_per_radius);
+
 template <int Dim>
 void check_against_brute_force(Particles<Dim>& p, double radius) {
+  // Cells of the radius and of half of it must find the same pairs.
+  for (int k : {1, 2}) {
+    CAPTURE(k);
+    Particles<Dim> q = p;
+    check_against_brute_force(q, radius, k);
+  }
+}
+
+template <int Dim>
+void check_against_brute_force(Particles<Dim>& p, double radius, int cells_per_radius) {
   // Brute force in the original order (by id), then again after the build's
   // reordering: both must equal the cell list's pairs.
   const Pairs before = brute_force(p, radius);
   std::vector<dca::core::Vec<Dim>> x_by_id(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) x_by_id[p.id[i]] = p.x[i];
   CellList<Dim> cl;
-  cl.build(p, radius);
+  cl.build(p, radius, cells_per_radius);
+  check_cell_ranges(p, cl, radius);
   // build() permutes every field consistently: each id still has its position.
   bool positions_ok = true;
   for (std::size_t i = 0; i < p.size(); ++i)
