@@ -93,6 +93,25 @@ int main(int argc, char** argv) {
       app.add_subcommand("params", "list every scene parameter: unit, default, allowed range");
   add_common(prm);
 
+  dca::cli::BenchOptions bo;
+  auto* bench = app.add_subcommand(
+      "bench", "time whole steps of the engine (droplet, tube) over particle counts and threads");
+  bench->add_option("--scene", bo.scene, "droplet, tube or all")->capture_default_str();
+  bench->add_option("--sizes", bo.sizes, "target particle counts")->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--threads-list", bo.threads, "thread counts")->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--repeats", bo.repeats, "timings per point (the median is reported)")
+      ->capture_default_str();
+  bench->add_option("--min-time", bo.min_time, "seconds of steps in one timing")
+      ->capture_default_str();
+  bench->add_option("--precision", bo.precision, "pair loops in double or float")
+      ->capture_default_str();
+  bench->add_option("--cells-per-radius", bo.cells_per_radius, "neighbour cells per radius (1, 2)")
+      ->capture_default_str();
+  bench->add_option("--out", bo.out, "also write the rows, machine and build to this JSON file");
+  add_common(bench);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,6 +132,7 @@ int main(int argc, char** argv) {
     }
     if (*fpc) return dca::cli::cmd_force_profile(fp_scene, sets, c);
     if (*prm) return dca::cli::cmd_params(c);
+    if (*bench) return dca::cli::cmd_bench(bo, c);
     if (*st) {
       if (st_scene.empty())
         st_scene = std::string(DCA_SOURCE_DIR) +

@@ -28,4 +28,16 @@ int cmd_force_profile(const std::string& path, const std::vector<std::string>& s
                       const Common& c);
 int cmd_params(const Common& c);
 
+struct BenchOptions {
+  std::string scene = "all";  // droplet, tube or all
+  std::vector<double> sizes{1e3, 1e4, 1e5, 1e6};
+  std::vector<unsigned> threads{1, 2};
+  int repeats = 5;
+  double min_time = 0.3;  // seconds of steps per timing
+  std::string precision = "double";
+  int cells_per_radius = 2;
+  std::string out;  // JSON file with the machine and build beside the rows
+};
+int cmd_bench(const BenchOptions& o, const Common& c);
+
 }  // namespace dca::cli

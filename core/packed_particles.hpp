@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -17,7 +18,13 @@ template <int Dim, class Real>
 struct PackedParticles {
   std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`, so float keeps digits
   std::vector<Real> m, rho, pr, pw, solid;  // pr = P/rho^2; pw = 2 max(P,0)/rho^2; solid: 0 or 1
+  // solids_before[i]: solids among particles [0, i), so that a neighbour range
+  // [b, e) holds solids_before[e] - solids_before[b] of them.
+  std::vector<std::uint32_t> solids_before;
   Vec<Dim> origin = Vec<Dim>::Zero();
+  bool solids_in(std::uint32_t b, std::uint32_t e) const {
+    return solids_before[e] != solids_before[b];
+  }
 
   // The pair loops round each neighbour range up to whole vectors and mask the
   // lanes past its end, so they may read up to kPad entries past the last
@@ -42,6 +49,10 @@ struct PackedParticles {
       m[i] = static_cast<Real>(p.m[i]);
       solid[i] = p.phase[i] == Phase::solid ? Real(1) : Real(0);
     }
+    solids_before.resize(n + 1);
+    solids_before[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      solids_before[i + 1] = solids_before[i] + (p.phase[i] == Phase::solid);
   }
   // Density and pressure terms: after the density and the EOS.
   void pack_pressure(const Particles<Dim>& p) {
@@ -57,7 +68,7 @@ struct PackedParticles {
     for (int d = 0; d < Dim; ++d) b += (x[d].capacity() + v[d].capacity()) * sizeof(Real);
     b += (m.capacity() + rho.capacity() + pr.capacity() + pw.capacity() + solid.capacity()) *
          sizeof(Real);
-    return b;
+    return b + solids_before.capacity() * sizeof(std::uint32_t);
   }
 };
 

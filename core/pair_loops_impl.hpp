@@ -67,10 +67,14 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
   }
 }
 
-template <int Dim, class Real, PressureMode PM, class Law, class Visc, class Wall, class Iv>
-void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                     const PairLoopSetup& s, const Law& law, const Visc& visc, const Wall& wall,
-                     const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
+// The cells `list`; kSolids = false compiles out the terms that act only
+// against solids (wall repulsion, interfacial force, mirrored pressure), for
+// cells with no solid within the search radius.
+template <int Dim, class Real, PressureMode PM, bool kSolids, class Law, class Visc, class Wall,
+          class Iv>
+void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
+                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s, const Law& law,
+                 const Visc& visc, const Wall& wall, const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
   static_assert(Dim >= 2 && Dim <= 3);
   constexpr bool kMorris = std::is_same_v<Visc, MorrisViscosity>;
   constexpr bool kMonaghan = std::is_same_v<Visc, MonaghanViscosity>;
@@ -98,11 +102,11 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
   const Real* RHO = q.rho.data();
   const Real* PR = q.pr.data();
   const Real* SOL = q.solid.data();
-  const long ncell = cells.cell_count();
+  const long ncell = static_cast<long>(list.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(s.threads)
-  for (long cell = 0; cell < ncell; ++cell) {
+  for (long k = 0; k < ncell; ++k) {
+    const long cell = list[k];
     const auto [cb, ce] = cells.cell_range(cell);
-    if (cb == ce) continue;
     std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
     const int nr = cells.neighbour_ranges(cell, ranges);
     for (std::uint32_t i = cb; i < ce; ++i) {
@@ -134,9 +138,9 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
           // Kernel terms: pressure (Eq. 9) and bulk viscosity.
           const Real gw = gw_scale * fast_exp(-r2 * ih2);
           Real sp = 0;
-          if constexpr (PM == PressureMode::symmetric)
+          if constexpr (PM == PressureMode::symmetric || (PM == PressureMode::mirror && !kSolids))
             sp = PressureGradient::coefficient(pri, PR[j]);
-          if constexpr (PM == PressureMode::mirror)
+          if constexpr (PM == PressureMode::mirror && kSolids)
             sp = sj != Real(0) ? pwi : PressureGradient::coefficient(pri, PR[j]);
           Real fv = 0;  // coefficient of dv
           if constexpr (Visc::enabled) {
@@ -154,14 +158,14 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
             const Real f = (a1 + sj * da) * law.f_over_r(r2) * inv_mi;
             fx += (other & (r2 < rf2)) ? f : Real(0);
           }
-          if constexpr (Wall::enabled) {
+          if constexpr (Wall::enabled && kSolids) {
             const Real f = wall.coefficient(r2, mi, mj);
             fx += (other & (sj != Real(0)) & (r2 < rw2)) ? f : Real(0);
           }
           a0 += fx * dx0 + fv * dv0;
           a1s += fx * dx1 + fv * dv1;
           a2s += fx * dx2 + fv * dv2;
-          if constexpr (Iv::enabled) {
+          if constexpr (Iv::enabled && kSolids) {
             // Tangential slip against a solid neighbour (Eq. 17).
             const bool on = other & (sj != Real(0)) & (r2 <= iv_r2);
             const Real n = (dv0 * dx0 + dv1 * dx1 + dv2 * dx2) / r2;
@@ -179,7 +183,7 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
       acc[0] = s.gravity[0] + double(a0);
       acc[1] = s.gravity[1] + double(a1s);
       if constexpr (Dim > 2) acc[2] = s.gravity[2] + double(a2s);
-      if constexpr (Iv::enabled) {
+      if constexpr (Iv::enabled && kSolids) {
         // hard: each pair's drag summed (w = coef / m_i). first_layer: the
         // weighted mean slip, scaled by the layer factor of the nearest solid.
         double k = 1.0;
@@ -194,6 +198,33 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
       acc_out[i] = acc;
     }
   }
+}
+
+// Non-empty cells split by whether a solid lies within the search radius.
+template <int Dim, class Real>
+void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                 std::vector<long>& far, std::vector<long>& near) {
+  far.clear(), near.clear();
+  std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+  for (long c = 0; c < cells.cell_count(); ++c) {
+    const auto [cb, ce] = cells.cell_range(c);
+    if (cb == ce) continue;
+    const int nr = cells.neighbour_ranges(c, ranges);
+    bool solid = false;
+    for (int r = 0; r < nr; ++r) solid |= q.solids_in(ranges[r].first, ranges[r].second);
+    (solid ? near : far).push_back(c);
+  }
+}
+
+template <int Dim, class Real, PressureMode PM, class Law, class Visc, class Wall, class Iv>
+void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                     const PairLoopSetup& s, const Law& law, const Visc& visc, const Wall& wall,
+                     const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
+  // Reused across calls, so the step loop does not allocate.
+  thread_local std::vector<long> far, near;
+  split_cells(cells, q, far, near);
+  force_cells<Dim, Real, PM, false>(far, cells, q, s, law, visc, wall, iv, acc_out);
+  force_cells<Dim, Real, PM, true>(near, cells, q, s, law, visc, wall, iv, acc_out);
 }
 
 template <int Dim, class Real>
