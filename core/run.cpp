@@ -150,6 +150,20 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
                             {"stable", stable ? 1.0 : 0.0},
                             {"dt", dt_}}});
   };
+  // Tube steady stop: theta_d's standard error (autocorrelated) below
+  // stop_stderr over enough stable samples, and no drift: the means of the two
+  // halves agree within twice their combined standard error.
+  auto tube_steady = [&] {
+    const double tol = tube_spec.stop_stderr;
+    const std::size_t n = th.size();
+    if (tol <= 0 || n < static_cast<std::size_t>(tube_spec.stop_min_samples)) return false;
+    const MeanError all = mean_error_autocorrelated(th);
+    if (!(all.std_error <= tol)) return false;
+    const std::vector<double> a(th.begin(), th.begin() + n / 2), b(th.begin() + n / 2, th.end());
+    const MeanError ea = mean_error_autocorrelated(a), eb = mean_error_autocorrelated(b);
+    return std::abs(ea.mean - eb.mean) <=
+           2.0 * std::sqrt(ea.std_error * ea.std_error + eb.std_error * eb.std_error);
+  };
   auto probe = [&] {
     if (scene_.sessile_probe) return probe_sessile();
     if (scene_.slip_probe) return probe_slip();
@@ -193,6 +207,10 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     if (probe_every && steps_ % probe_every == 0) {
       probe();
       if (scene_.steady && !scene_.tube_probe && signal.steady()) {
+        res.reason = Termination::steady;
+        break;
+      }
+      if (scene_.tube_probe && tube_steady()) {
         res.reason = Termination::steady;
         break;
       }
@@ -257,6 +275,8 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       for (const char* k : {"radius", "pressure_bulk", "rho_bulk"}) res.summary[k] = mean_of(k);
     }
   }
+  if (scene_.numerics.mass_scaling != 1.0)
+    res.summary["mass_scaling"] = scene_.numerics.mass_scaling;
   if (const auto& iv = scene_.forces.interfacial_viscosity) {
     res.summary["eta_star"] = iv->eta_star;
     res.summary["slip_length_set"] = iv->slip_length;  // inf (JSON null) for eta* = 0

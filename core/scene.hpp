@@ -60,13 +60,23 @@ struct KernelSpec {
 // "float" evaluates the pair terms in single precision (positions relative to
 // the grid origin) and accumulates each particle's sums in float too.
 enum class Precision { double_, float_ };
+// mass_scaling k (inertia scaling for the Stokes regime): rho0 -> k rho0,
+// c -> c / sqrt(k) (so c^2 rho0 and the pressures stay), g -> g / k (rho g
+// stays), Monaghan alpha -> alpha / sqrt(k) (its viscosity rho alpha h c / 8
+// stays). Every force is unchanged and every acceleration falls by k, so a
+// creeping flow is the same while the stable dt grows by sqrt(k); inertia
+// (Re) grows by k, and the run warns when the scaled Re of the substrate
+// motion exceeds 0.1.
 struct NumericsSpec {
-  double cells_per_radius;
+  double cells_per_radius, mass_scaling;
   Precision pair_precision = Precision::double_;
-  static constexpr std::array<ParamSpec<NumericsSpec>, 1> kParams{{
+  static constexpr std::array<ParamSpec<NumericsSpec>, 2> kParams{{
       {"cells_per_radius", "-", 2.0, 1.0, 2.0, false, true,
        "neighbour cells per search radius (1: cells of the radius, 2: of half of it)",
        &NumericsSpec::cells_per_radius},
+      {"mass_scaling", "-", 1.0, 1.0, 1e8, false, false,
+       "inertia scaling k for creeping flow (1 = off); dt grows by sqrt(k), Re by k",
+       &NumericsSpec::mass_scaling},
   }};
 };
 struct PairForceSpec {

@@ -10,8 +10,30 @@
 
 namespace dca::core {
 
+namespace {
+
+// The scene the engine runs under /numerics/mass_scaling (scene.hpp says why
+// each quantity scales as it does).
+Scene mass_scaled(const Scene& in) {
+  const double k = in.numerics.mass_scaling;
+  if (k == 1.0) return in;
+  Scene s = in;
+  s.material.rho0 *= k;
+  s.material.sound_speed /= std::sqrt(k);
+  if (s.forces.gravity) {
+    s.forces.gravity->gx /= k;
+    s.forces.gravity->gy /= k;
+    s.forces.gravity->gz /= k;
+  }
+  if (s.forces.artificial_viscosity) s.forces.artificial_viscosity->alpha /= std::sqrt(k);
+  return s;
+}
+
+}  // namespace
+
 template <int Dim>
-Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
+Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
+  const Scene& scene = scene_;
   if (scene.dimension != Dim) throw SceneError("/dimension", "engine built for another dimension");
   h_ = scene.resolution.h();
   kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
@@ -87,6 +109,22 @@ Simulation<Dim>::Simulation(const Scene& scene) : scene_(scene) {
   domain_lo_ -= scene.domain_margin * extent;
   domain_hi_ += scene.domain_margin * extent;
 
+  if (const double k = scene.numerics.mass_scaling; k != 1.0 && scene.substrate) {
+    // Reynolds number of the substrate motion across the liquid, at the scaled density.
+    double width = 0;
+    for (const auto& b : scene.blocks)
+      if (b.phase == Phase::liquid) width = std::max(width, b.cells[0] * scene.resolution.L0);
+    const double re =
+        scene.material.rho0 * scene.substrate->speed * width / std::max(scene.material.eta, 1e-300);
+    if (re > 0.1) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "mass_scaling %.3g: Reynolds number of the substrate motion %.3g > 0.1; "
+                    "inertia is no longer negligible",
+                    k, re);
+      warnings_.push_back(buf);
+    }
+  }
   refresh();
   const auto lim = dt_limits();
   if (scene.time.dt > 0 && scene.time.dt > lim.min() * (1 + 1e-12)) {

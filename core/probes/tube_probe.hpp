@@ -24,8 +24,9 @@
 namespace dca::core {
 
 struct TubeProbeSpec {
-  double every, exclude_layers, speed_window, skip_travel, speed_tol, gamma;
-  static constexpr std::array<ParamSpec<TubeProbeSpec>, 6> kParams{{
+  double every, exclude_layers, speed_window, skip_travel, speed_tol, gamma, stop_stderr,
+      stop_min_samples;
+  static constexpr std::array<ParamSpec<TubeProbeSpec>, 8> kParams{{
       {"every", "steps", 100.0, 1.0, 1e9, false, true, "sampling cadence", &TubeProbeSpec::every},
       {"exclude_layers", "L0", 3.0, 0.0, 100.0, false, false,
        "liquid columns next to each wall left out of the fit", &TubeProbeSpec::exclude_layers},
@@ -37,6 +38,12 @@ struct TubeProbeSpec {
        "stable: |v_t / v - 1| below this on both walls", &TubeProbeSpec::speed_tol},
       {"gamma", "N/m", 0.28, 0.0, 100.0, true, false,
        "surface tension for Ca (from the surface-tension calibration)", &TubeProbeSpec::gamma},
+      {"stop_stderr", "deg", 0.0, 0.0, 90.0, false, false,
+       "steady stop: end the run once theta_d's standard error is below this and its two "
+       "halves agree (0 = run the whole travel)",
+       &TubeProbeSpec::stop_stderr},
+      {"stop_min_samples", "-", 30.0, 4.0, 1e9, false, true,
+       "steady stop: at least this many stable samples", &TubeProbeSpec::stop_min_samples},
   }};
 };
 
