@@ -79,21 +79,24 @@ class CellList {
 
   // The contiguous index ranges (one per row of the window) that hold every
   // particle within the radius of any point of cell c; returns how many.
-  int neighbour_ranges(long c, std::array<Range, kMaxRanges>& out) const {
+  // `cells` narrows the window to that many cells either side (at most k).
+  int neighbour_ranges(long c, std::array<Range, kMaxRanges>& out, int cells = kMaxK) const {
     IVec cc;
     for (int d = 0; d < Dim; ++d) {
       cc[d] = c % dims_[d];
       c /= dims_[d];
     }
-    return window_ranges(cc, out);
+    return window_ranges(cc, out, std::min(cells, k_));
   }
+  // Width of one cell (a hair over radius / k).
+  double cell_width() const { return 1.0 / inv_cell_; }
 
   // Calls f(begin, end) for each contiguous index range that may hold
   // neighbours of a point at xi.
   template <class F>
   void for_each_range(const V& xi, F&& f) const {
     std::array<Range, kMaxRanges> r;
-    const int n = window_ranges(cell_coord(xi), r);
+    const int n = window_ranges(cell_coord(xi), r, k_);
     for (int k = 0; k < n; ++k) f(r[k].first, r[k].second);
   }
 
@@ -116,11 +119,11 @@ class CellList {
   }
 
  private:
-  int window_ranges(const IVec& c, std::array<Range, kMaxRanges>& out) const {
+  int window_ranges(const IVec& c, std::array<Range, kMaxRanges>& out, int w) const {
     IVec lo, hi;
     for (int d = 0; d < Dim; ++d) {
-      lo[d] = std::max<long>(c[d] - k_, 0);
-      hi[d] = std::min<long>(c[d] + k_, dims_[d] - 1);
+      lo[d] = std::max<long>(c[d] - w, 0);
+      hi[d] = std::min<long>(c[d] + w, dims_[d] - 1);
     }
     int n = 0;
     if constexpr (Dim == 1) {

@@ -200,16 +200,18 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
   }
 }
 
-// Non-empty cells split by whether a solid lies within the search radius.
+// Non-empty cells split by whether a solid lies within `reach` of the cell
+// (the longest range of a wall-only term), judged on whole cells.
 template <int Dim, class Real>
-void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q, double reach,
                  std::vector<long>& far, std::vector<long>& near) {
   far.clear(), near.clear();
+  const int window = static_cast<int>(std::ceil(reach / cells.cell_width()));
   std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
   for (long c = 0; c < cells.cell_count(); ++c) {
     const auto [cb, ce] = cells.cell_range(c);
     if (cb == ce) continue;
-    const int nr = cells.neighbour_ranges(c, ranges);
+    const int nr = cells.neighbour_ranges(c, ranges, window);
     bool solid = false;
     for (int r = 0; r < nr; ++r) solid |= q.solids_in(ranges[r].first, ranges[r].second);
     (solid ? near : far).push_back(c);
@@ -222,7 +224,13 @@ void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real
                      const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
   // Reused across calls, so the step loop does not allocate.
   thread_local std::vector<long> far, near;
-  split_cells(cells, q, far, near);
+  // Reach of the terms that act only against solids: the wall repulsion, the
+  // interfacial force, and in mirror mode the pressure (the kernel support).
+  double reach = 0;
+  if constexpr (Wall::enabled) reach = std::max(reach, wall.range());
+  if constexpr (Iv::enabled) reach = std::max(reach, iv.range());
+  if constexpr (PM == PressureMode::mirror) reach = std::max(reach, s.support);
+  split_cells(cells, q, reach, far, near);
   force_cells<Dim, Real, PM, false>(far, cells, q, s, law, visc, wall, iv, acc_out);
   force_cells<Dim, Real, PM, true>(near, cells, q, s, law, visc, wall, iv, acc_out);
 }
