@@ -142,20 +142,34 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
             sp = PressureGradient::coefficient(pri, PR[j]);
           if constexpr (PM == PressureMode::mirror && kSolids)
             sp = sj != Real(0) ? pwi : PressureGradient::coefficient(pri, PR[j]);
+          // One division for the pair force's 1/r and Monaghan's denominator:
+          // divisions are the slowest vector instructions in this loop.
+          Real r = 0, inv_r = 0, inv_visc = 0;
+          const Real rhobar = Real(0.5) * (rhoi + RHO[j]);
+          if constexpr (Law::enabled) r = std::sqrt(r2);
+          if constexpr (Law::enabled && kMonaghan) {
+            const Real den = MonaghanViscosity::denominator(r2, h, rhobar);
+            const Real inv = Real(1) / (r * den);
+            inv_r = inv * den, inv_visc = inv * r;
+          } else if constexpr (Law::enabled) {
+            inv_r = Real(1) / r;
+          } else if constexpr (kMonaghan) {
+            inv_visc = Real(1) / MonaghanViscosity::denominator(r2, h, rhobar);
+          }
           Real fv = 0;  // coefficient of dv
           if constexpr (Visc::enabled) {
             const Real on = Real(1) - sj * (Real(1) - visc_solid_weight);
             if constexpr (kMorris) fv = on * visc.coefficient(r2, h, gw, mj, rhoi, RHO[j]);
             if constexpr (kMonaghan) {
               const Real vx = dv0 * dx0 + dv1 * dx1 + dv2 * dx2;
-              sp += on * visc.pi(vx, r2, h, c, Real(0.5) * (rhoi + RHO[j]));
+              sp += on * visc.pi_inv(vx, h, c, rhobar, inv_visc);
             }
           }
           const bool in_k = other & (r2 < rk2);      // & not &&: no branch in the loop
           Real fx = in_k ? -mj * sp * gw : Real(0);  // coefficient of dx
           fv = in_k ? fv : Real(0);
           if constexpr (Law::enabled) {
-            const Real f = (a1 + sj * da) * law.f_over_r(r2) * inv_mi;
+            const Real f = (a1 + sj * da) * law.f_of(r, r2) * inv_r * inv_mi;
             fx += (other & (r2 < rf2)) ? f : Real(0);
           }
           if constexpr (Wall::enabled && kSolids) {

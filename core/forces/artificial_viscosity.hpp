@@ -42,9 +42,19 @@ struct MonaghanViscosity {
   // divisions are the slowest vector instructions in the pair loop.
   template <class R>
   R pi(R vx, R r2, R h, R cbar, R rhobar) const {
-    const R m = h * vx / ((r2 + R(0.01) * h * h) * rhobar);
+    return pi_inv(vx, h, cbar, rhobar, R(1) / ((r2 + R(0.01) * h * h) * rhobar));
+  }
+  // The same with inv = 1 / ((r^2 + 0.01 h^2) rhobar) given, so that the pair
+  // loop can share one division with the pair force's 1/r.
+  template <class R>
+  R pi_inv(R vx, R h, R cbar, R rhobar, R inv) const {
+    const R m = h * vx * inv;
     const R value = (-R(alpha) * cbar + R(beta) * m * rhobar) * m;
     return vx < R(0) ? value : R(0);
+  }
+  template <class R>
+  static R denominator(R r2, R h, R rhobar) {
+    return (r2 + R(0.01) * h * h) * rhobar;
   }
   // Effective kinematic viscosity used for the viscous time-step limit.
   double nu_effective(double h, double c) const { return alpha * h * c / 8.0; }

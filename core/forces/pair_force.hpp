@@ -20,7 +20,7 @@ struct NoPairForce {
   double range() const { return 0.0; }
   double f(double) const { return 0.0; }
   template <class R>
-  R f_over_r(R) const {
+  R f_of(R, R) const {
     return R(0);
   }
 };

@@ -50,9 +50,8 @@ struct LiuMeakinHuang {
     return R(scale) * (R(amp) * W::shape(r / R(h1)) - W::shape(r / R(h2)));
   }
   template <class R>
-  R f_over_r(R r2) const {
-    const R r = std::sqrt(r2);
-    return f_t(r) / r;
+  R f_of(R r, R /*r2*/) const {
+    return f_t(r);
   }
 };
 

@@ -47,9 +47,8 @@ struct PaperPotential {
     return -(R(C) * S::dshape(r / R(h1)) / R(h1) - R(D) * S::dshape(r / R(h2)) / R(h2));
   }
   template <class R>
-  R f_over_r(R r2) const {
-    const R r = std::sqrt(r2);
-    return f_t(r) / r;
+  R f_of(R r, R /*r2*/) const {
+    return f_t(r);
   }
 };
 

@@ -58,10 +58,10 @@ struct TartakovskyPanchenko {
   R f_r2(R r2) const {
     return R(scale) * (R(amp) * fast_exp(-r2 * R(inv2e0)) - fast_exp(-r2 * R(inv2e)) - R(shift));
   }
-  // f(r) / r from r^2, the form the pair loop needs.
+  // f from r and r^2 (the pair loop has both); this law needs only r^2.
   template <class R>
-  R f_over_r(R r2) const {
-    return f_r2(r2) / std::sqrt(r2);
+  R f_of(R /*r*/, R r2) const {
+    return f_r2(r2);
   }
 };
 
