@@ -16,7 +16,7 @@ namespace dca::core {
 
 template <int Dim, class Real>
 struct PackedParticles {
-  std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`, so float keeps digits
+  std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`
   std::vector<Real> m, rho, pr, pw, solid;  // pr = P/rho^2; pw = 2 max(P,0)/rho^2; solid: 0 or 1
   // solids_before[i]: solids among particles [0, i), so that a neighbour range
   // [b, e) holds solids_before[e] - solids_before[b] of them.

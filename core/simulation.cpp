@@ -155,7 +155,11 @@ template <class Real>
 void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   auto t0 = Clock::now();
   cells_.build(p_, search_radius_, static_cast<int>(scene_.numerics.cells_per_radius));
-  q.pack_kinematics(p_, cells_.origin());
+  // float keeps digits by working relative to the grid origin; double uses the
+  // engine's own coordinates, so that a lattice pair at exactly the cut-off is
+  // in or out the same way as in the probes and the tests' brute-force sums
+  // (shifted coordinates round such a tie differently: a 1e-5 density jump).
+  q.pack_kinematics(p_, std::is_same_v<Real, float> ? cells_.origin() : V::Zero());
   times_.neighbours += seconds_since(t0);
   t0 = Clock::now();
   if (density) density_loop(cells_, q, setup_, p_.rho);
