@@ -97,9 +97,11 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand(
       "bench", "time whole steps of the engine (droplet, tube) over particle counts and threads");
   bench->add_option("--scene", bo.scene, "droplet, tube or all")->capture_default_str();
-  bench->add_option("--sizes", bo.sizes, "target particle counts")->delimiter(',')
+  bench->add_option("--sizes", bo.sizes, "target particle counts")
+      ->delimiter(',')
       ->capture_default_str();
-  bench->add_option("--threads-list", bo.threads, "thread counts")->delimiter(',')
+  bench->add_option("--threads-list", bo.threads, "thread counts")
+      ->delimiter(',')
       ->capture_default_str();
   bench->add_option("--repeats", bo.repeats, "timings per point (the median is reported)")
       ->capture_default_str();

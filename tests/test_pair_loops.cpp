@@ -158,17 +158,19 @@ TEST_CASE("PairLoops: free droplet (pair force, Monaghan) equals brute force", "
   check_scene(s, 30);
 }
 
-TEST_CASE("PairLoops: capillary tube (walls, gravity, first-layer interfacial force) equals "
-          "brute force",
-          "[pair_loops]") {
+TEST_CASE(
+    "PairLoops: capillary tube (walls, gravity, first-layer interfacial force) equals "
+    "brute force",
+    "[pair_loops]") {
   Scene s = scene_from("capillary_tube.json", {"eta_star=0.003", "substrate.speed=0.1",
                                                "substrate.settle=0", "substrate.ramp=0"});
   check_scene(s, 10);
 }
 
-TEST_CASE("PairLoops: slip channel (Morris viscosity, hard interfacial force, mirror pressure) "
-          "equals brute force",
-          "[pair_loops]") {
+TEST_CASE(
+    "PairLoops: slip channel (Morris viscosity, hard interfacial force, mirror pressure) "
+    "equals brute force",
+    "[pair_loops]") {
   Scene s = scene_from("slip_couette_coarse.json",
                        {"forces.interfacial_viscosity.weight=hard", "forces.pressure.wall=mirror"});
   check_scene(s, 10);

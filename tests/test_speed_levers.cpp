@@ -50,8 +50,8 @@ TEST_CASE("TubeSteadyStop: a run stops once theta_d's standard error is below th
   // Stable from the first samples (short speed window, any speed), a loose
   // bound: the run must end by the steady stop, with the minimum sample count.
   Scene s = tube({"probes.tube.stop_stderr=45", "probes.tube.stop_min_samples=6",
-                  "probes.tube.skip_travel=0", "probes.tube.speed_window=1e-4",
-                  "probes.tube.speed_tol=100", "probes.tube.every=10"});
+                  "probes.tube.skip_travel=0", "probes.tube.speed_window=3e-4",
+                  "probes.tube.speed_tol=10", "probes.tube.every=10"});
   s.threads = 2;
   Simulation<2> sim(s);
   const RunResult r = sim.run();
