@@ -89,7 +89,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   const TubeProbeSpec tube_spec = scene_.tube_probe.value_or(with_defaults<TubeProbeSpec>());
   const double v_sub = scene_.substrate ? scene_.substrate->speed : 0.0;
   const double settle = scene_.substrate ? scene_.substrate->settle : 0.0;
-  std::vector<double> th, tl, tr, cav, vtv, film;  // kept samples
+  std::vector<double> th, th_t, tl, tr, cav, vtv, film;  // kept samples (th_t: their times)
   struct Contact {
     double t, yl, yr;
   };
@@ -123,6 +123,7 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
                std::abs(std::abs(vr) / v_sub - 1) <= tube_spec.speed_tol;
     if (stable) {
       th.push_back(m.theta_mean);
+      th_t.push_back(t_);
       tl.push_back(m.theta_left);
       tr.push_back(m.theta_right);
       if (v_sub > 0) cav.push_back(ca), vtv.push_back(vt);
@@ -153,13 +154,29 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   // Tube steady stop: theta_d's standard error (autocorrelated) below
   // stop_stderr over enough stable samples, and no drift: the means of the two
   // halves agree within twice their combined standard error.
+  std::size_t steady_from = 0;  // with stop_window: the summary averages from here
   auto tube_steady = [&] {
     const double tol = tube_spec.stop_stderr;
     const std::size_t n = th.size();
     if (tol <= 0 || n < static_cast<std::size_t>(tube_spec.stop_min_samples)) return false;
-    const MeanError all = mean_error_autocorrelated(th);
-    if (!(all.std_error <= tol)) return false;
-    const std::vector<double> a(th.begin(), th.begin() + n / 2), b(th.begin() + n / 2, th.end());
+    // Drift test: the two halves of the stable samples, or the last two
+    // windows of stop_window seconds (a slow transient, e.g. a receding
+    // meniscus with eta* > 0 relaxing over tens of ms, hides inside halves
+    // that span only a few ms).
+    std::size_t half = n / 2, first = 0;
+    if (const double w = tube_spec.stop_window; w > 0) {
+      if (th_t.back() - th_t.front() < 2 * w) return false;
+      first = n;
+      while (first > 0 && th_t[first - 1] > th_t.back() - 2 * w) --first;
+      half = first;
+      while (half < n && th_t[half] <= th_t.back() - w) ++half;
+      if (half - first < 4 || n - half < 4) return false;
+    }
+    const std::vector<double> kept(th.begin() + first, th.end());
+    if (!(mean_error_autocorrelated(kept).std_error <= tol)) return false;
+    steady_from = first;
+    const std::vector<double> a(th.begin() + first, th.begin() + half),
+        b(th.begin() + half, th.end());
     const MeanError ea = mean_error_autocorrelated(a), eb = mean_error_autocorrelated(b);
     return std::abs(ea.mean - eb.mean) <=
            2.0 * std::sqrt(ea.std_error * ea.std_error + eb.std_error * eb.std_error);
@@ -244,6 +261,12 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
     const auto st = signal.stats(t0, t1);
     if (!scene_.tube_probe) res.summary["window_samples"] = st.n;
     if (scene_.tube_probe) {
+      // A steady stop with stop_window reports the last two windows only.
+      const std::size_t k0 = res.reason == Termination::steady ? steady_from : 0;
+      auto tail = [k0](std::vector<double>& v) {
+        if (k0 > 0 && k0 < v.size()) v.erase(v.begin(), v.begin() + static_cast<long>(k0));
+      };
+      for (auto* v : {&th, &tl, &tr, &cav, &vtv, &film}) tail(*v);
       const MeanError e = mean_error_autocorrelated(th);
       res.summary["theta_d"] = e.mean;
       res.summary["theta_d_stderr"] = e.std_error;

@@ -25,8 +25,8 @@ namespace dca::core {
 
 struct TubeProbeSpec {
   double every, exclude_layers, speed_window, skip_travel, speed_tol, gamma, stop_stderr,
-      stop_min_samples;
-  static constexpr std::array<ParamSpec<TubeProbeSpec>, 8> kParams{{
+      stop_min_samples, stop_window;
+  static constexpr std::array<ParamSpec<TubeProbeSpec>, 9> kParams{{
       {"every", "steps", 100.0, 1.0, 1e9, false, true, "sampling cadence", &TubeProbeSpec::every},
       {"exclude_layers", "L0", 3.0, 0.0, 100.0, false, false,
        "liquid columns next to each wall left out of the fit", &TubeProbeSpec::exclude_layers},
@@ -44,6 +44,10 @@ struct TubeProbeSpec {
        &TubeProbeSpec::stop_stderr},
       {"stop_min_samples", "-", 30.0, 4.0, 1e9, false, true,
        "steady stop: at least this many stable samples", &TubeProbeSpec::stop_min_samples},
+      {"stop_window", "s", 0.0, 0.0, 1e3, false, false,
+       "steady stop: compare the last two windows of this length (0 = the two halves of "
+       "all stable samples)",
+       &TubeProbeSpec::stop_window},
   }};
 };
 
