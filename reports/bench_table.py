@@ -14,11 +14,11 @@ import sys
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    print("| scene | precision | N | threads | neighbours | particle-steps/s | pair evals/s | "
-          "bytes/particle | ms/step: neighbours / density / forces / integration (probes) |")
-    print("|---|---|---|---|---|---|---|---|---|")
     for path in sys.argv[1:]:
         doc = json.load(open(path))
+        print("| scene | precision | N | threads | neighbours | particle-steps/s | pair evals/s | "
+              "bytes/particle | ms/step: neighbours / density / forces / integration (probes) |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for r in doc["results"]:
             ph = r["phase_s"]
             ms = " / ".join(f"{1e3 * ph[k]:.3g}" for k in ("neighbours", "density", "forces",
