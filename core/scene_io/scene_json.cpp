@@ -87,9 +87,10 @@ void finish_interfacial(Scene& s) {
 }  // namespace
 
 Scene parse_scene(const json& j) {
-  check_keys(j, "",
-             {"name", "description", "dimension", "material", "resolution", "kernel", "density",
-              "forces", "geometry", "time", "probes", "stop", "output", "threads", "substrate", "numerics"});
+  check_keys(
+      j, "",
+      {"name", "description", "dimension", "material", "resolution", "kernel", "density", "forces",
+       "geometry", "time", "probes", "stop", "output", "threads", "substrate", "numerics"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
