@@ -109,10 +109,10 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
     for (double target : o.sizes) {
       // Two targets that round to the same scene (the tube's integer
       // refinement) are measured once.
-      const std::string key = core::scene_to_json(sized_scene(which, target)).dump();
-      if (!seen.insert(key).second) continue;
+      const Scene base = sized_scene(which, target);
+      if (!seen.insert(core::scene_to_json(base).dump()).second) continue;
       for (unsigned threads : o.threads) {
-        Scene s = sized_scene(which, target);
+        Scene s = base;
         s.threads = threads;
         s.numerics.pair_precision =
             o.precision == "float" ? core::Precision::float_ : core::Precision::double_;

@@ -28,6 +28,7 @@ class CellList {
   using Range = std::pair<std::uint32_t, std::uint32_t>;
   static constexpr int kMaxK = 2;
   static constexpr int kMaxRanges = Dim == 1 ? 1 : (Dim == 2 ? 2 * kMaxK + 1 : 25);
+  using Ranges = std::array<Range, kMaxRanges>;
 
   // Throws std::length_error when the particle cloud is too spread out for a
   // grid (a particle escaped); callers check the domain before.
@@ -80,7 +81,7 @@ class CellList {
   // The contiguous index ranges (one per row of the window) that hold every
   // particle within the radius of any point of cell c; returns how many.
   // `cells` narrows the window to that many cells either side (at most k).
-  int neighbour_ranges(long c, std::array<Range, kMaxRanges>& out, int cells = kMaxK) const {
+  int neighbour_ranges(long c, Ranges& out, int cells = kMaxK) const {
     IVec cc;
     for (int d = 0; d < Dim; ++d) {
       cc[d] = c % dims_[d];
@@ -95,7 +96,7 @@ class CellList {
   // neighbours of a point at xi.
   template <class F>
   void for_each_range(const V& xi, F&& f) const {
-    std::array<Range, kMaxRanges> r;
+    Ranges r;
     const int n = window_ranges(cell_coord(xi), r, k_);
     for (int k = 0; k < n; ++k) f(r[k].first, r[k].second);
   }
@@ -119,7 +120,7 @@ class CellList {
   }
 
  private:
-  int window_ranges(const IVec& c, std::array<Range, kMaxRanges>& out, int w) const {
+  int window_ranges(const IVec& c, Ranges& out, int w) const {
     IVec lo, hi;
     for (int d = 0; d < Dim; ++d) {
       lo[d] = std::max<long>(c[d] - w, 0);

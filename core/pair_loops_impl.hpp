@@ -40,7 +40,7 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
   for (long c = 0; c < ncell; ++c) {
     const auto [cb, ce] = cells.cell_range(c);
     if (cb == ce) continue;
-    std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+    typename CellList<Dim>::Ranges ranges;
     const int nr = cells.neighbour_ranges(c, ranges);
     for (std::uint32_t i = cb; i < ce; ++i) {
       const Real xi0 = X0[i], xi1 = X1[i], xi2 = Dim > 2 ? X2[i] : Real(0);
@@ -107,7 +107,7 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
   for (long k = 0; k < ncell; ++k) {
     const long cell = list[k];
     const auto [cb, ce] = cells.cell_range(cell);
-    std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+    typename CellList<Dim>::Ranges ranges;
     const int nr = cells.neighbour_ranges(cell, ranges);
     for (std::uint32_t i = cb; i < ce; ++i) {
       if (SOL[i] != Real(0)) {
@@ -221,7 +221,7 @@ void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q
                  std::vector<long>& far, std::vector<long>& near) {
   far.clear(), near.clear();
   const int window = static_cast<int>(std::ceil(reach / cells.cell_width()));
-  std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+  typename CellList<Dim>::Ranges ranges;
   for (long c = 0; c < cells.cell_count(); ++c) {
     const auto [cb, ce] = cells.cell_range(c);
     if (cb == ce) continue;

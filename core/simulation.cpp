@@ -79,7 +79,6 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
       std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
   if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
     search_radius_ = std::max(search_radius_, iv->range());
-  single_ = scene.numerics.pair_precision == Precision::float_;
   setup_.h = h_;
   setup_.support = kernel_.support();
   setup_.sigma = kernel_.sigma();
@@ -174,7 +173,7 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
 template <int Dim>
 void Simulation<Dim>::refresh() {
   const bool density = scene_.density == DensityMethod::summation;
-  if (single_)
+  if (scene_.numerics.pair_precision == Precision::float_)
     pair_loops(packed_f_, density);
   else
     pair_loops(packed_d_, density);

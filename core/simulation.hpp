@@ -110,7 +110,6 @@ class Simulation {
   PairLoopSetup setup_;
   PackedParticles<Dim, double> packed_d_;
   PackedParticles<Dim, float> packed_f_;
-  bool single_ = false;  // pair loops in float (/numerics/pair_precision)
   PhaseTimes times_;
   std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;

@@ -67,7 +67,8 @@ def main():
                     total_wall += r["wall_s"]
                 else:
                     steps.append("0"), walls.append("0")
-                ca = 0.04 * v / 0.259
+                # Measured Ca of the run; a floor row scales it to its own speed.
+                ca = r["ca"] * v / src
                 ref = refs.get(key(direction, v, eta))
                 errs.append(f"{r['theta_d'] - ref[0]['theta_d']:+.1f}" if ref else "—")
             print(f"| {v * 1e3:.3g} | {ca if ca is not None else float('nan'):.2g} | {eta:g} | "

@@ -56,7 +56,7 @@ Pairs cell_pairs(const Particles<Dim>& p, const CellList<Dim>& cl, std::size_t& 
 template <int Dim>
 void check_cell_ranges(const Particles<Dim>& p, const CellList<Dim>& cl, double radius) {
   bool ok = true;
-  std::array<typename CellList<Dim>::Range, CellList<Dim>::kMaxRanges> ranges;
+  typename CellList<Dim>::Ranges ranges;
   for (long c = 0; c < cl.cell_count(); ++c) {
     const auto [cb, ce] = cl.cell_range(c);
     if (cb == ce) continue;
