@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   st->add_option("--set", sets, "override a scene value: key.path=value (repeatable)");
   st->add_option("--out", out, "also write the points and fit to this file (.csv or .json)");
+  std::string cal_db;
+  st->add_option("--db", cal_db,
+                 "run as a study in this SQLite store: reuse stored runs, store runs and the "
+                 "calibration");
   add_common(st);
 
   auto* ca = cal->add_subcommand("contact-angle",
@@ -80,7 +84,35 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 180.0));
   ca->add_option("--set", sets, "override a scene value: key.path=value (repeatable)");
   ca->add_option("--out", ca_out, "also write the points and fit to this JSON file");
+  ca->add_option("--db", cal_db,
+                 "run as a study in this SQLite store; without --alpha1/--alpha1-from, alpha1 "
+                 "comes from the store's surface-tension calibration");
   add_common(ca);
+
+  std::string spec_path, db_path = "dca.db";
+  bool plan_only = false;
+  int jobs = 0;
+  auto* study = app.add_subcommand(
+      "study", "plan and run a study spec: reuse stored runs, run the rest, store everything");
+  study->add_option("spec", spec_path, "study spec JSON (e.g. studies/presets/quick.json)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  study->add_option("--db", db_path, "SQLite store (created if absent)")->capture_default_str();
+  study->add_option("--jobs", jobs, "runs at a time (0 = one per core while runs remain)")
+      ->check(CLI::Range(0, 256));
+  study->add_flag("--plan", plan_only, "list the planned runs and whether each is stored; run nothing");
+  add_common(study);
+
+  std::string ex_table = "samples", ex_format = "csv", ex_study, ex_out;
+  auto* exp = app.add_subcommand("export", "write a table of the store as CSV or JSON");
+  exp->add_option("--db", db_path, "SQLite store")->required();
+  exp->add_option("--table", ex_table,
+                  "studies, runs, study_runs, samples, calibrations or fits")
+      ->capture_default_str();
+  exp->add_option("--format", ex_format, "csv or json")->capture_default_str();
+  exp->add_option("--study", ex_study, "only the rows of this study (by name)");
+  exp->add_option("--out", ex_out, "write to this file instead of stdout");
+  add_common(exp);
 
   std::string fp_scene;
   auto* fpc = app.add_subcommand("force-profile",
@@ -130,10 +162,12 @@ int main(int argc, char** argv) {
       else if (ca_quick)
         throw std::invalid_argument("--quick and --scene exclude each other");
       return dca::cli::cmd_calibrate_theta(ca_scene, alpha2, ca_alpha1, alpha1_from, sets,
-                                           target_theta, ca_out, c);
+                                           target_theta, ca_out, cal_db, c);
     }
     if (*fpc) return dca::cli::cmd_force_profile(fp_scene, sets, c);
     if (*prm) return dca::cli::cmd_params(c);
+    if (*study) return dca::cli::cmd_study(spec_path, db_path, plan_only, jobs, c);
+    if (*exp) return dca::cli::cmd_export(db_path, ex_table, ex_format, ex_study, ex_out, c);
     if (*bench) return dca::cli::cmd_bench(bo, c);
     if (*st) {
       if (st_scene.empty())
@@ -141,7 +175,7 @@ int main(int argc, char** argv) {
                    (quick ? "/scenes/free_droplet_quick.json" : "/scenes/free_droplet.json");
       else if (quick)
         throw std::invalid_argument("--quick and --scene exclude each other");
-      return dca::cli::cmd_calibrate_gamma(st_scene, alpha1, sets, target, out, c);
+      return dca::cli::cmd_calibrate_gamma(st_scene, alpha1, sets, target, out, cal_db, c);
     }
   } catch (const dca::core::SceneError& e) {
     std::cerr << "dca: scene error: " << e.what() << "\n";

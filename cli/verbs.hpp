@@ -1,9 +1,14 @@
 // The dca verbs, one file each; main.cpp wires them to the command line.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace dca::studies {
+struct StudySpec;
+}
 
 namespace dca::cli {
 
@@ -19,14 +24,23 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
 double gamma_from_calibration(const std::string& path, double alpha1);
 int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
                         const std::vector<std::string>& sets, std::optional<double> target,
-                        const std::string& out, const Common& c);
+                        const std::string& out, const std::string& db_path, const Common& c);
 int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha2,
                         std::optional<double> alpha1, const std::string& alpha1_from,
                         const std::vector<std::string>& sets, std::optional<double> target,
-                        const std::string& out, const Common& c);
+                        const std::string& out, const std::string& db_path, const Common& c);
 int cmd_force_profile(const std::string& path, const std::vector<std::string>& sets,
                       const Common& c);
 int cmd_params(const Common& c);
+
+// Plans and (unless plan_only) runs a study against the store at db_path;
+// returns the summary JSON, printing the table when `print` and not --json.
+nlohmann::json run_study_spec(const dca::studies::StudySpec& spec, const std::string& db_path,
+                              bool plan_only, int jobs, const Common& c, bool print);
+int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
+              const Common& c);
+int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,
+               const std::string& study, const std::string& out, const Common& c);
 
 struct BenchOptions {
   std::string scene = "all";  // droplet, tube or all

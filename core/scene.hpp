@@ -227,6 +227,11 @@ struct Scene {
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
   double domain_margin = 10.0;  // particles farther than this many extents escape
+  // Liquid particles start displaced by up to jitter * L0 per axis (uniform, a
+  // fixed function of seed and particle index): repeats of a study differ
+  // only through the seed, since a run is otherwise deterministic.
+  double jitter = 0.0;
+  int seed = 0;
   unsigned threads = 0;         // OpenMP threads; 0 = runtime default
 };
 

@@ -2,12 +2,25 @@
 // starting a block's motion, when a run ends, and the state checks (NaN,
 // escaped domain, penetration of a solid).
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "core/errors.hpp"
 #include "core/simulation.hpp"
 
 namespace dca::core {
+namespace {
+// A number in [-1, 1) from (seed, particle, axis): splitmix64 (Steele, Lea &
+// Flood 2014), so the perturbation does not depend on thread count or order.
+double jitter_unit(int seed, std::size_t particle, int axis) {
+  std::uint64_t z = (static_cast<std::uint64_t>(seed) << 40) ^ (particle * 4 + axis);
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+}
+}  // namespace
 
 template <int Dim>
 void Simulation<Dim>::build_particles() {
@@ -62,6 +75,9 @@ void Simulation<Dim>::build_particles() {
           const int idx[3] = {i, j, k};
           V x;
           for (int d = 0; d < Dim; ++d) x[d] = b.origin[d] + (idx[d] + 0.5) * L0;
+          if (b.phase == Phase::liquid && scene_.jitter > 0)
+            for (int d = 0; d < Dim; ++d)
+              x[d] += scene_.jitter * L0 * jitter_unit(scene_.seed, p_.size(), d);
           p_.add(x, v0, mass, b.phase);
         }
     if (b.phase == Phase::solid) {

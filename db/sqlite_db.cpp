@@ -2,9 +2,11 @@
 
 #include <sqlite3.h>
 
+#include <cmath>
+
 namespace dca::db {
 
-Database::Database(const std::string& path) : path_(path) {
+Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
@@ -12,11 +14,14 @@ Database::Database(const std::string& path) : path_(path) {
     db_ = nullptr;
     throw DbError("cannot open database '" + path + "': " + msg);
   }
-  sqlite3_busy_timeout(db_, 5000);
+  sqlite3_busy_timeout(db_, busy_timeout_ms);
   try {
     // Reading the schema is the first access that fails on a non-SQLite file.
     exec("PRAGMA schema_version;");
     exec("PRAGMA journal_mode=WAL;");
+    // NORMAL in WAL mode: a committed run survives a killed process (only a
+    // power loss can drop the last transactions), at a fraction of FULL's fsyncs.
+    exec("PRAGMA synchronous=NORMAL;");
     exec("PRAGMA foreign_keys=ON;");
   } catch (...) {
     sqlite3_close(db_);
@@ -29,6 +34,10 @@ Database::~Database() {
   sqlite3_close(db_);
 }
 
+void Database::fail(const std::string& what) const {
+  throw DbError("database '" + path_ + "': " + what + ": " + sqlite3_errmsg(db_));
+}
+
 void Database::exec(const std::string& sql) {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
@@ -38,25 +47,94 @@ void Database::exec(const std::string& sql) {
   }
 }
 
-namespace {
-std::string single_text(sqlite3* db, const char* sql) {
-  sqlite3_stmt* st = nullptr;
-  std::string out;
-  if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK &&
-      sqlite3_step(st) == SQLITE_ROW) {
-    const unsigned char* t = sqlite3_column_text(st, 0);
-    out = t ? reinterpret_cast<const char*>(t) : "";
-  }
-  sqlite3_finalize(st);
-  return out;
+std::int64_t Database::last_insert_id() const {
+  return sqlite3_last_insert_rowid(db_);
 }
-}  // namespace
+int Database::changes() const {
+  return sqlite3_changes(db_);
+}
 
 int Database::user_version() {
-  return std::stoi(single_text(db_, "PRAGMA user_version;"));
+  Statement st(*this, "PRAGMA user_version;");
+  return st.step() ? static_cast<int>(st.column_int(0)) : 0;
 }
 std::string Database::journal_mode() {
-  return single_text(db_, "PRAGMA journal_mode;");
+  Statement st(*this, "PRAGMA journal_mode;");
+  return st.step() ? st.column_text(0) : "";
+}
+
+Statement::Statement(Database& db, const std::string& sql) : db_(db) {
+  if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &st_, nullptr) != SQLITE_OK)
+    db.fail("cannot prepare '" + sql.substr(0, 60) + "'");
+}
+Statement::~Statement() {
+  sqlite3_finalize(st_);
+}
+
+Statement& Statement::bind(int k, double v) {
+  const int rc = std::isfinite(v) ? sqlite3_bind_double(st_, k, v) : sqlite3_bind_null(st_, k);
+  if (rc != SQLITE_OK) db_.fail("bind");
+  return *this;
+}
+Statement& Statement::bind(int k, std::int64_t v) {
+  if (sqlite3_bind_int64(st_, k, v) != SQLITE_OK) db_.fail("bind");
+  return *this;
+}
+Statement& Statement::bind(int k, const std::string& v) {
+  if (sqlite3_bind_text(st_, k, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
+      SQLITE_OK)
+    db_.fail("bind");
+  return *this;
+}
+Statement& Statement::bind_null(int k) {
+  if (sqlite3_bind_null(st_, k) != SQLITE_OK) db_.fail("bind");
+  return *this;
+}
+
+bool Statement::step() {
+  const int rc = sqlite3_step(st_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  db_.fail("step");
+}
+void Statement::run() {
+  while (step()) {
+  }
+  reset();
+}
+void Statement::reset() {
+  sqlite3_reset(st_);
+  sqlite3_clear_bindings(st_);
+}
+
+bool Statement::is_null(int col) const {
+  return sqlite3_column_type(st_, col) == SQLITE_NULL;
+}
+double Statement::column_double(int col) const {
+  return is_null(col) ? std::nan("") : sqlite3_column_double(st_, col);
+}
+std::int64_t Statement::column_int(int col) const {
+  return sqlite3_column_int64(st_, col);
+}
+std::string Statement::column_text(int col) const {
+  const unsigned char* t = sqlite3_column_text(st_, col);
+  return t ? reinterpret_cast<const char*>(t) : "";
+}
+
+Transaction::Transaction(Database& db) : db_(db) {
+  db_.exec("BEGIN IMMEDIATE;");
+}
+Transaction::~Transaction() {
+  if (!done_) {
+    try {
+      db_.exec("ROLLBACK;");
+    } catch (...) {
+    }
+  }
+}
+void Transaction::commit() {
+  db_.exec("COMMIT;");
+  done_ = true;
 }
 
 }  // namespace dca::db

@@ -31,39 +31,52 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
     throw std::invalid_argument("target theta must be in (0, 180) degrees");
 
   const auto start = std::chrono::steady_clock::now();
-  ContactAngleResult res;
-  res.scene = base.name;
-  res.alpha1 = base.forces.pair_force->strengths.alpha1;
-  res.target_theta = target_theta_deg;
-  std::vector<double> xs, ys;
+  std::vector<ContactAnglePoint> points;
   for (std::size_t k = 0; k < alpha2.size(); ++k) {
     if (progress.run_started) progress.run_started(k, alpha2.size(), alpha2[k]);
     core::Scene s = base;
     s.forces.pair_force->strengths.alpha2 = alpha2[k];
     core::Simulation<2> sim(s);
-    const core::RunResult r = sim.run(progress.run_progress);
-    ContactAnglePoint p;
-    p.alpha2 = alpha2[k];
-    p.termination = core::to_string(r.reason);
-    p.steps = r.steps;
-    p.t = r.t;
-    p.wall_s = r.wall_s;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    auto get = [&](const char* key) { return r.summary.count(key) ? r.summary.at(key) : nan; };
-    p.theta_s = get("theta_s");
-    p.theta_std = get("theta_std");
-    p.theta_left = get("theta_left");
-    p.theta_right = get("theta_right");
-    p.rms_left = get("rms_left");
-    p.rms_right = get("rms_right");
-    p.foot_left = get("foot_left");
-    p.foot_right = get("foot_right");
-    if (!core::is_failure(r.reason) && std::isfinite(p.theta_s)) {
-      xs.push_back(p.alpha2);
-      ys.push_back(std::cos(p.theta_s * std::numbers::pi / 180.0));
-    }
-    res.points.push_back(p);
+    points.push_back(contact_angle_point(alpha2[k], sim.run(progress.run_progress)));
   }
+  ContactAngleResult res = fit_contact_angle(base.name, base.forces.pair_force->strengths.alpha1,
+                                             std::move(points), target_theta_deg);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r) {
+  ContactAnglePoint p;
+  p.alpha2 = alpha2;
+  p.termination = core::to_string(r.reason);
+  p.steps = r.steps;
+  p.t = r.t;
+  p.wall_s = r.wall_s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto get = [&](const char* key) { return r.summary.count(key) ? r.summary.at(key) : nan; };
+  p.theta_s = core::is_failure(r.reason) ? nan : get("theta_s");
+  p.theta_std = get("theta_std");
+  p.theta_left = get("theta_left");
+  p.theta_right = get("theta_right");
+  p.rms_left = get("rms_left");
+  p.rms_right = get("rms_right");
+  p.foot_left = get("foot_left");
+  p.foot_right = get("foot_right");
+  return p;
+}
+
+ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,
+                                     std::vector<ContactAnglePoint> points,
+                                     std::optional<double> target_theta_deg) {
+  ContactAngleResult res;
+  res.scene = scene;
+  res.alpha1 = alpha1;
+  res.target_theta = target_theta_deg;
+  res.points = std::move(points);
+  std::vector<double> xs, ys;
+  for (const auto& p : res.points)
+    if (std::isfinite(p.theta_s))
+      xs.push_back(p.alpha2), ys.push_back(std::cos(p.theta_s * std::numbers::pi / 180.0));
   if (xs.size() < 2)
     throw std::runtime_error("contact-angle calibration: fewer than two runs gave an angle");
   res.fit = calibration::fit_linear(xs, ys);
@@ -78,7 +91,6 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
     for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
     res.alpha2_for_target_interp = calibration::monotone_inverse(sx, sy, target_cos);
   }
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

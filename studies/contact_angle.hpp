@@ -39,4 +39,9 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
                                            std::optional<double> target_theta_deg,
                                            const CalibrationProgress& progress = {});
 
+ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r);
+ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,
+                                     std::vector<ContactAnglePoint> points,
+                                     std::optional<double> target_theta_deg);
+
 }  // namespace dca::studies

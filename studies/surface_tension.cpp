@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/simulation.hpp"
@@ -31,35 +32,48 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
     throw std::invalid_argument("target gamma must be > 0 N/m");
 
   const auto start = std::chrono::steady_clock::now();
-  SurfaceTensionResult res;
-  res.scene = base.name;
-  res.target_gamma = target_gamma;
-  std::vector<double> xs, ys;
+  std::vector<SurfaceTensionPoint> points;
   for (std::size_t k = 0; k < alpha1.size(); ++k) {
     if (progress.run_started) progress.run_started(k, alpha1.size(), alpha1[k]);
     core::Scene s = base;
     s.forces.pair_force->strengths.alpha1 = alpha1[k];
     core::Simulation<2> sim(s);
-    const core::RunResult r = sim.run(progress.run_progress);
-    SurfaceTensionPoint p;
-    p.alpha1 = alpha1[k];
-    p.termination = core::to_string(r.reason);
-    p.steps = r.steps;
-    p.t = r.t;
-    p.wall_s = r.wall_s;
-    if (!core::is_failure(r.reason) && r.summary.count("gamma")) {
-      p.gamma = r.summary.at("gamma");
-      p.gamma_std = r.summary.at("gamma_std");
-      p.radius = r.summary.at("radius");
-      p.pressure_bulk = r.summary.at("pressure_bulk");
-      p.shape_error = r.summary.at("shape_error");
-      xs.push_back(p.alpha1);
-      ys.push_back(p.gamma);
-    } else {
-      p.gamma = std::numeric_limits<double>::quiet_NaN();
-    }
-    res.points.push_back(p);
+    points.push_back(surface_tension_point(alpha1[k], sim.run(progress.run_progress)));
   }
+  SurfaceTensionResult res = fit_surface_tension(base.name, std::move(points), target_gamma);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return res;
+}
+
+SurfaceTensionPoint surface_tension_point(double alpha1, const core::RunResult& r) {
+  SurfaceTensionPoint p;
+  p.alpha1 = alpha1;
+  p.termination = core::to_string(r.reason);
+  p.steps = r.steps;
+  p.t = r.t;
+  p.wall_s = r.wall_s;
+  if (!core::is_failure(r.reason) && r.summary.count("gamma")) {
+    p.gamma = r.summary.at("gamma");
+    p.gamma_std = r.summary.at("gamma_std");
+    p.radius = r.summary.at("radius");
+    p.pressure_bulk = r.summary.at("pressure_bulk");
+    p.shape_error = r.summary.at("shape_error");
+  } else {
+    p.gamma = std::numeric_limits<double>::quiet_NaN();
+  }
+  return p;
+}
+
+SurfaceTensionResult fit_surface_tension(const std::string& scene,
+                                         std::vector<SurfaceTensionPoint> points,
+                                         std::optional<double> target_gamma) {
+  SurfaceTensionResult res;
+  res.scene = scene;
+  res.target_gamma = target_gamma;
+  res.points = std::move(points);
+  std::vector<double> xs, ys;
+  for (const auto& p : res.points)
+    if (std::isfinite(p.gamma)) xs.push_back(p.alpha1), ys.push_back(p.gamma);
   if (xs.size() < 2)
     throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
   res.fit = calibration::fit_linear(xs, ys);
@@ -72,7 +86,6 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
     for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
     res.alpha1_for_target_interp = calibration::monotone_inverse(sx, sy, *target_gamma);
   }
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }
 

@@ -48,4 +48,11 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
                                                std::optional<double> target_gamma,
                                                const CalibrationProgress& progress = {});
 
+// One point from a finished run (gamma NaN when the run failed or measured none).
+SurfaceTensionPoint surface_tension_point(double alpha1, const core::RunResult& r);
+// The line through the points with a gamma, and the alpha1 for the target.
+SurfaceTensionResult fit_surface_tension(const std::string& scene,
+                                         std::vector<SurfaceTensionPoint> points,
+                                         std::optional<double> target_gamma);
+
 }  // namespace dca::studies

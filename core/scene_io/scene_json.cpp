@@ -184,7 +184,19 @@ Scene parse_scene(const json& j) {
     throw SceneError("/geometry", "required: at least one particle block");
   {
     const json& g = j["geometry"];
-    check_keys(g, "/geometry", {"blocks", "domain_margin"});
+    check_keys(g, "/geometry", {"blocks", "domain_margin", "jitter", "seed"});
+    if (g.contains("jitter")) {
+      s.jitter = number_at(g["jitter"], "/geometry/jitter");
+      if (!(s.jitter >= 0) || s.jitter > 0.25)
+        throw SceneError("/geometry/jitter",
+                         "allowed [0, 0.25] L0 (initial displacement of liquid particles)");
+    }
+    if (g.contains("seed")) {
+      const double sd = number_at(g["seed"], "/geometry/seed");
+      if (std::floor(sd) != sd || sd < 0 || sd > 2147483647)
+        throw SceneError("/geometry/seed", "allowed an integer in [0, 2147483647]");
+      s.seed = static_cast<int>(sd);
+    }
     if (g.contains("domain_margin")) {
       s.domain_margin = number_at(g["domain_margin"], "/geometry/domain_margin");
       if (!(s.domain_margin > 0) || s.domain_margin > 1e3)
@@ -367,6 +379,8 @@ json scene_to_json(const Scene& s) {
                       {"velocity", {b.velocity[0], b.velocity[1]}},
                       {"start_time", b.start_time}});
   j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
+  // Written only when used, so scenes without them keep their run identity.
+  if (s.jitter > 0) j["geometry"]["jitter"] = s.jitter, j["geometry"]["seed"] = s.seed;
   j["time"] = params_to_json(s.time);
   if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
   if (s.sessile_probe) j["probes"]["sessile"] = params_to_json(*s.sessile_probe);

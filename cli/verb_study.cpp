@@ -1,0 +1,279 @@
+// dca study SPEC: plan, reuse stored runs, run the rest, store, summarise.
+// dca export: a table of the store as CSV or JSON.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli/verbs.hpp"
+#include "db/store.hpp"
+#include "studies/planner.hpp"
+#include "studies/study_runner.hpp"
+#include "studies/study_spec.hpp"
+
+using nlohmann::json;
+
+namespace dca::cli {
+namespace {
+
+std::string minutes(double s) {
+  char buf[32];
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+// One line per update on a terminal (rewritten in place), every 10 s in a log.
+studies::StudyProgressFn study_progress(const std::string& name, bool enabled) {
+  if (!enabled) return {};
+  const bool tty = isatty(fileno(stderr));
+  auto last = std::make_shared<double>(-1e9);
+  return [name, tty, last](const studies::StudyProgress& p) {
+    if (!tty && p.wall_s - *last < 10.0 && p.done < p.total) return;
+    *last = p.wall_s;
+    std::string running;
+    for (const auto& r : p.running) {
+      char b[40];
+      std::snprintf(b, sizeof b, " #%zu %.0f%%", r.index + 1, 100 * std::min(r.fraction, 1.0));
+      running += b;
+    }
+    std::fprintf(stderr, "%s[study %s] runs %zu/%zu (%zu reused, %zu failed)%s%s  %s elapsed%s%s%s",
+                 tty ? "\r" : "", name.c_str(), p.done, p.total, p.reused, p.failed,
+                 running.empty() ? "" : "  running", running.c_str(), minutes(p.wall_s).c_str(),
+                 p.eta_s >= 0 ? ", ETA " : "", p.eta_s >= 0 ? minutes(p.eta_s).c_str() : "",
+                 tty ? "      " : "\n");
+    std::fflush(stderr);
+  };
+}
+
+std::string point_text(const json& point) {
+  std::string s;
+  for (auto it = point.begin(); it != point.end(); ++it) {
+    std::string k = it.key();
+    const auto dot = k.rfind('.');
+    if (dot != std::string::npos && k.find('/') == std::string::npos) k = k.substr(dot + 1);
+    if (!s.empty()) s += ' ';
+    char num[32];
+    if (it->is_number()) std::snprintf(num, sizeof num, "%.4g", it->get<double>());
+    s += k + '=' + (it->is_string() ? it->get<std::string>() : it->is_number() ? num : it->dump());
+  }
+  return s;
+}
+
+// The quantity a scene's probe measures, for the summary table.
+std::string headline(const core::RunResult& r) {
+  char buf[96];
+  auto has = [&](const char* k) { return r.summary.count(k) && std::isfinite(r.summary.at(k)); };
+  if (has("theta_d"))
+    std::snprintf(buf, sizeof buf, "theta_d %.2f deg (+- %.2f), Ca %.3g", r.summary.at("theta_d"),
+                  has("theta_d_stderr") ? r.summary.at("theta_d_stderr") : NAN,
+                  has("ca") ? r.summary.at("ca") : NAN);
+  else if (has("theta_s"))
+    std::snprintf(buf, sizeof buf, "theta_s %.2f deg", r.summary.at("theta_s"));
+  else if (has("gamma"))
+    std::snprintf(buf, sizeof buf, "gamma %.4g N/m", r.summary.at("gamma"));
+  else if (has("slip_length_measured"))
+    std::snprintf(buf, sizeof buf, "slip %.3g m", r.summary.at("slip_length_measured"));
+  else
+    return "";
+  return buf;
+}
+
+json finite(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+void ensure_parent(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+}
+
+}  // namespace
+
+json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, bool plan_only,
+                    int jobs, const Common& c, bool print) {
+  ensure_parent(db_path);
+  db::Store store(db_path);
+  const studies::Plan plan = studies::plan_study(spec, &store);
+  if (plan_only) {
+    const auto stored = studies::stored_runs(plan, store);
+    json runs = json::array();
+    std::size_t n_stored = 0;
+    for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+      n_stored += stored[k];
+      runs.push_back({{"index", k + 1},
+                      {"hash", plan.runs[k].hash},
+                      {"stored", static_cast<bool>(stored[k])},
+                      {"point", plan.runs[k].point}});
+    }
+    const auto par = studies::choose_parallelism(plan.runs.size() - n_stored,
+                                                 static_cast<int>(std::thread::hardware_concurrency()),
+                                                 jobs, static_cast<int>(c.threads));
+    json j = {{"study", spec.name}, {"type", studies::to_string(spec.type)},
+              {"scene", spec.scene_path}, {"planned", plan.runs.size()},
+              {"stored", n_stored}, {"to_run", plan.runs.size() - n_stored},
+              {"jobs", par.jobs}, {"threads_per_run", par.threads}, {"parallel", par.how},
+              {"calibrations", plan.calibrations}, {"runs", runs}};
+    if (!spec.cost.empty()) j["cost"] = spec.cost;
+    if (c.json_out || !print) return j;
+    std::printf("study %s (%s), scene %s: %zu runs, %zu stored, %zu to run\n", spec.name.c_str(),
+                studies::to_string(spec.type), spec.scene_path.c_str(), plan.runs.size(), n_stored,
+                plan.runs.size() - n_stored);
+    if (!spec.cost.empty()) std::printf("cost: %s\n", spec.cost.c_str());
+    std::printf("would run: %s\n", par.how.c_str());
+    for (auto it = plan.calibrations.begin(); it != plan.calibrations.end(); ++it)
+      std::printf("from the store: %s %s\n", it.key().c_str(), it->dump().c_str());
+    std::printf("%5s %-12s %-7s  %s\n", "run", "hash", "stored", "point");
+    for (std::size_t k = 0; k < plan.runs.size(); ++k)
+      std::printf("%5zu %-12s %-7s  %s\n", k + 1, plan.runs[k].hash.substr(0, 12).c_str(),
+                  stored[k] ? "yes" : "no", point_text(plan.runs[k].point).c_str());
+    return j;
+  }
+
+  studies::RunOptions opt;
+  opt.jobs = jobs;
+  opt.threads = static_cast<int>(c.threads);
+  opt.progress = study_progress(spec.name, !c.quiet);
+  if (!c.quiet)
+    std::fprintf(stderr, "[study %s] %zu runs planned, database %s\n", spec.name.c_str(),
+                 plan.runs.size(), db_path.c_str());
+  const auto rep = studies::run_study(plan, store, opt);
+  if (!c.quiet && isatty(fileno(stderr))) std::fputc('\n', stderr);
+  if (!c.quiet) std::fprintf(stderr, "[study %s] %s\n", spec.name.c_str(), rep.parallel.how.c_str());
+
+  json runs = json::array();
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const auto& o = rep.outcomes[k];
+    json summary = json::object();
+    for (const auto& [key, v] : o.result.summary) summary[key] = finite(v);
+    json r = {{"index", k + 1},
+              {"hash", plan.runs[k].hash},
+              {"run_id", o.run_id},
+              {"status", studies::to_string(o.status)},
+              {"termination", core::to_string(o.result.reason)},
+              {"point", plan.runs[k].point},
+              {"wall_s", o.result.wall_s},
+              {"summary", summary}};
+    if (!o.error.empty()) r["error"] = o.error;
+    runs.push_back(r);
+  }
+  json j = {{"study", spec.name},       {"study_id", rep.study_id},  {"db", db_path},
+            {"planned", rep.planned},   {"reused", rep.reused},      {"ran", rep.ran},
+            {"failed", rep.failed},     {"wall_s", rep.wall_s},      {"jobs", rep.parallel.jobs},
+            {"threads_per_run", rep.parallel.threads}, {"parallel", rep.parallel.how},
+            {"calibrations", plan.calibrations}, {"runs", runs}};
+  if (!rep.calibration.is_null()) {
+    j["calibration"] = rep.calibration;
+    j["calibration_id"] = rep.calibration_id;
+  }
+  if (!rep.calibration_error.empty()) j["calibration_error"] = rep.calibration_error;
+  if (c.json_out || !print) return j;
+
+  std::printf("study %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s (database %s)\n",
+              spec.name.c_str(), rep.planned, rep.reused, rep.ran, rep.failed, rep.wall_s,
+              db_path.c_str());
+  std::printf("%5s %7s %-7s %-14s %9s  %-44s %s\n", "run", "run_id", "status", "termination",
+              "wall [s]", "result", "point");
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const auto& o = rep.outcomes[k];
+    std::printf("%5zu %7lld %-7s %-14s %9.1f  %-44s %s\n", k + 1, static_cast<long long>(o.run_id),
+                studies::to_string(o.status), core::to_string(o.result.reason), o.result.wall_s,
+                (o.error.empty() || o.run_id ? headline(o.result) : o.error).c_str(),
+                point_text(plan.runs[k].point).c_str());
+  }
+  if (!rep.calibration_error.empty())
+    std::printf("calibration: %s\n", rep.calibration_error.c_str());
+  return j;
+}
+
+int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
+              const Common& c) {
+  const studies::StudySpec spec = studies::load_study_spec(spec_path);
+  const json j = run_study_spec(spec, db_path, plan_only, jobs, c, true);
+  if (c.json_out) std::cout << j.dump(2) << "\n";
+  if (plan_only) return 0;
+  if (j.contains("calibration_error")) return 1;
+  return j["failed"].get<std::size_t>() > 0 ? 2 : 0;
+}
+
+int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,
+               const std::string& study, const std::string& out, const Common&) {
+  if (!std::filesystem::exists(db_path))
+    throw std::invalid_argument("--db: '" + db_path + "' does not exist");
+  if (format != "csv" && format != "json")
+    throw std::invalid_argument("--format: '" + format + "' is not a format; allowed csv, json");
+  db::Store store(db_path);
+  std::optional<std::int64_t> study_id;
+  if (!study.empty()) {
+    const auto s = store.study(study);
+    if (!s) throw std::invalid_argument("--study: no study named '" + study + "' in " + db_path);
+    study_id = s->id;
+  }
+  const db::Table t = store.table(table, study_id);
+  std::ofstream file;
+  if (!out.empty()) {
+    ensure_parent(out);
+    file.open(out);
+    if (!file) throw std::runtime_error("--out: cannot write '" + out + "'");
+  }
+  std::ostream& os = out.empty() ? std::cout : file;
+  auto cell_json = [](const db::Value& v) -> json {
+    switch (v.kind) {
+      case db::Value::Kind::integer:
+        return v.i;
+      case db::Value::Kind::real:
+        return v.d;
+      case db::Value::Kind::text:
+        return v.s;
+      default:
+        return nullptr;
+    }
+  };
+  if (format == "json") {
+    json rows = json::array();
+    for (const auto& row : t.rows) {
+      json r = json::object();
+      for (std::size_t c = 0; c < t.columns.size(); ++c) r[t.columns[c]] = cell_json(row[c]);
+      rows.push_back(r);
+    }
+    os << rows.dump(1) << "\n";
+    return 0;
+  }
+  // CSV (RFC 4180): text fields quoted when they hold a comma, quote or newline.
+  auto csv = [](const db::Value& v) -> std::string {
+    char buf[40];
+    switch (v.kind) {
+      case db::Value::Kind::integer:
+        return std::to_string(v.i);
+      case db::Value::Kind::real:
+        std::snprintf(buf, sizeof buf, "%.17g", v.d);
+        return buf;
+      case db::Value::Kind::text: {
+        if (v.s.find_first_of(",\"\n\r") == std::string::npos) return v.s;
+        std::string q = "\"";
+        for (char ch : v.s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        return q + "\"";
+      }
+      default:
+        return "";
+    }
+  };
+  for (std::size_t c = 0; c < t.columns.size(); ++c) os << (c ? "," : "") << t.columns[c];
+  os << "\n";
+  for (const auto& row : t.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) os << (c ? "," : "") << csv(row[c]);
+    os << "\n";
+  }
+  return 0;
+}
+
+}  // namespace dca::cli

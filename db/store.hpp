@@ -1,0 +1,121 @@
+// The dca store: studies, runs with their samples, calibrations and fits in one
+// SQLite file (WAL mode), schema versioned by PRAGMA user_version and migrated
+// on open. db/SCHEMA.md documents the tables. A run and its samples are written
+// in one transaction, so a killed process leaves every stored run whole and no
+// half-written one.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "db/sqlite_db.hpp"
+
+namespace dca::db {
+
+struct RunRecord {
+  std::int64_t id = 0;
+  std::string hash;          // SHA-256 of the canonical resolved scene + engine version
+  std::string scene_name;
+  std::string scene_json;    // the fully resolved scene
+  std::string engine_version, git_hash, build_type;
+  int threads = 0;
+  std::string started, finished;  // UTC, ISO 8601
+  double wall_s = 0, t_end = 0;
+  std::int64_t steps = 0, particles = 0;
+  std::string termination, detail;
+  std::string summary_json = "{}";   // the run's measured quantities
+  std::string warnings_json = "[]";
+};
+
+struct SampleRecord {
+  double t = 0;
+  std::int64_t step = 0;
+  std::vector<std::pair<std::string, double>> values;
+};
+
+struct StudyRecord {
+  std::int64_t id = 0;
+  std::string name, type, spec_json, spec_hash, created;
+};
+
+// A calibration (alpha1 -> gamma, alpha2 -> theta_s) or a fit (power law,
+// inversion): its result as JSON, linked to the runs it used.
+struct ResultRecord {
+  std::int64_t id = 0;
+  std::optional<std::int64_t> study_id;
+  std::string kind;  // calibrations: surface_tension | contact_angle; fits: the model
+  std::string result_json;
+  std::string created;
+  std::vector<std::int64_t> run_ids;
+};
+
+// One cell of an exported table, typed as SQLite stores it.
+struct Value {
+  enum class Kind { null, integer, real, text } kind = Kind::null;
+  std::int64_t i = 0;
+  double d = 0;
+  std::string s;
+};
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<Value>> rows;
+};
+
+class Store {
+ public:
+  static constexpr int kSchemaVersion = 2;
+
+  // Opens or creates the store and migrates it to kSchemaVersion. Throws
+  // DbError for a file that is not SQLite, or whose schema is newer than this
+  // dca (written by a later version: refusing keeps its data intact).
+  explicit Store(const std::string& path);
+
+  // Applies the migrations from the file's version up to `target` (tests build
+  // older schemas with it). Each migration is one transaction.
+  static void migrate(Database& db, int target = kSchemaVersion);
+
+  Database& database() { return db_; }
+
+  // Returns the id of the study with this name and spec hash, creating it.
+  std::int64_t ensure_study(const std::string& name, const std::string& type,
+                            const std::string& spec_json, const std::string& spec_hash);
+  std::optional<StudyRecord> study(const std::string& name);
+  std::vector<StudyRecord> studies();
+
+  std::optional<RunRecord> find_run(const std::string& hash);
+  // Stores a finished run with its samples and links it to the study, in one
+  // transaction. If another process stored the same hash meanwhile, keeps that
+  // one (a run is stored exactly once) and only links it. Returns the run id.
+  std::int64_t store_run(const RunRecord& run, const std::vector<SampleRecord>& samples,
+                         std::optional<std::int64_t> study_id = {},
+                         const std::string& point_json = "{}");
+  void link_run(std::int64_t study_id, std::int64_t run_id, const std::string& point_json);
+  std::vector<RunRecord> runs(std::optional<std::int64_t> study_id = {});
+  std::vector<SampleRecord> samples(std::int64_t run_id);
+  std::int64_t run_count();
+
+  std::int64_t store_calibration(const ResultRecord& r);
+  std::optional<ResultRecord> latest_calibration(const std::string& kind);
+  std::int64_t store_fit(const ResultRecord& r);
+  std::vector<ResultRecord> fits();
+
+  // Tables `dca export` may write, and one table's rows (all, or those of one
+  // study). Throws DbError naming the allowed tables for any other name.
+  static const std::vector<std::string>& exportable_tables();
+  Table table(const std::string& name, std::optional<std::int64_t> study_id = {});
+
+ private:
+  std::int64_t store_result(const char* table, const char* link_table, const char* link_col,
+                            const ResultRecord& r);
+  std::optional<ResultRecord> read_result(const char* table, const char* link_table,
+                                          const char* link_col, Statement& st);
+  Database db_;
+};
+
+// UTC now as "2026-12-13T20:47:41Z".
+std::string utc_now();
+
+}  // namespace dca::db

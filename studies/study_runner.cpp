@@ -1,0 +1,312 @@
+#include "studies/study_runner.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "core/version.hpp"
+#include "studies/calibration_json.hpp"
+
+using nlohmann::json;
+
+namespace dca::studies {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+json finite_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+core::Termination termination_from(const std::string& s) {
+  using T = core::Termination;
+  for (T t : {T::time_limit, T::steady, T::step_limit, T::unstable_nan, T::escaped_domain,
+              T::penetration})
+    if (s == core::to_string(t)) return t;
+  return T::time_limit;
+}
+
+// A stored run as the result a fresh run would have returned (without samples).
+core::RunResult result_from_record(const db::RunRecord& r) {
+  core::RunResult res;
+  res.reason = termination_from(r.termination);
+  res.detail = r.detail;
+  res.steps = r.steps;
+  res.t = r.t_end;
+  res.wall_s = r.wall_s;
+  res.particles = static_cast<std::size_t>(r.particles);
+  const json s = json::parse(r.summary_json, nullptr, false);
+  if (s.is_object())
+    for (auto it = s.begin(); it != s.end(); ++it)
+      res.summary[it.key()] = it->is_number() ? it->get<double>() : std::nan("");
+  const json w = json::parse(r.warnings_json, nullptr, false);
+  if (w.is_array())
+    for (const auto& x : w)
+      if (x.is_string()) res.warnings.push_back(x.get<std::string>());
+  return res;
+}
+
+db::RunRecord record_of(const PlannedRun& p, const core::RunResult& r, int threads,
+                        const std::string& started) {
+  db::RunRecord rec;
+  rec.hash = p.hash;
+  rec.scene_name = p.scene.name;
+  json scene = core::scene_to_json(p.scene);
+  scene.erase("threads");
+  rec.scene_json = scene.dump();
+  rec.engine_version = core::version();
+  rec.git_hash = core::git_hash();
+  rec.build_type = core::build_type();
+  rec.threads = threads;
+  rec.started = started;
+  rec.finished = db::utc_now();
+  rec.wall_s = r.wall_s;
+  rec.steps = r.steps;
+  rec.t_end = r.t;
+  rec.particles = static_cast<std::int64_t>(r.particles);
+  rec.termination = core::to_string(r.reason);
+  rec.detail = r.detail;
+  json summary = json::object();
+  for (const auto& [k, v] : r.summary) summary[k] = finite_or_null(v);
+  summary["neighbours_mean"] = r.neighbours_mean;
+  if (p.scene.tube_probe) summary["gamma"] = p.scene.tube_probe->gamma;
+  rec.summary_json = summary.dump();
+  rec.warnings_json = json(r.warnings).dump();
+  return rec;
+}
+
+std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
+  std::vector<db::SampleRecord> out;
+  out.reserve(r.samples.size());
+  for (const auto& s : r.samples) out.push_back({s.t, s.step, s.values});
+  return out;
+}
+
+// The simulated time a run is expected to reach: a substrate run ends when the
+// substrate has travelled; otherwise t_max (a steady stop comes earlier).
+double expected_end(const core::Scene& s) {
+  double t = s.time.t_max;
+  if (s.substrate && s.substrate->speed > 0)
+    t = std::min(t, s.substrate->settle + s.substrate->ramp + s.substrate->travel / s.substrate->speed);
+  return t;
+}
+
+void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
+  const auto& spec = plan.spec;
+  std::vector<std::int64_t> ids;
+  try {
+    if (spec.type == StudyType::surface_tension) {
+      std::vector<SurfaceTensionPoint> pts;
+      for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+        if (rep.outcomes[k].run_id == 0) continue;
+        ids.push_back(rep.outcomes[k].run_id);
+        pts.push_back(surface_tension_point(plan.runs[k].scene.forces.pair_force->strengths.alpha1,
+                                            rep.outcomes[k].result));
+      }
+      auto res = fit_surface_tension(plan.runs.front().scene.name, std::move(pts), spec.target);
+      res.wall_s = rep.wall_s;
+      rep.calibration = to_json(res);
+    } else {
+      std::vector<ContactAnglePoint> pts;
+      for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+        if (rep.outcomes[k].run_id == 0) continue;
+        ids.push_back(rep.outcomes[k].run_id);
+        pts.push_back(contact_angle_point(plan.runs[k].scene.forces.pair_force->strengths.alpha2,
+                                          rep.outcomes[k].result));
+      }
+      const auto& s0 = plan.runs.front().scene;
+      auto res = fit_contact_angle(s0.name, s0.forces.pair_force->strengths.alpha1, std::move(pts),
+                                   spec.target);
+      res.wall_s = rep.wall_s;
+      rep.calibration = to_json(res);
+    }
+  } catch (const std::exception& e) {
+    rep.calibration_error = e.what();
+    return;
+  }
+  rep.calibration["study"] = spec.name;
+  db::ResultRecord r;
+  r.study_id = rep.study_id;
+  r.kind = to_string(spec.type);
+  r.result_json = rep.calibration.dump();
+  r.run_ids = ids;
+  rep.calibration_id = store.store_calibration(r);
+}
+
+}  // namespace
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::reused:
+      return "reused";
+    case RunStatus::ran:
+      return "ran";
+    case RunStatus::failed:
+      return "failed";
+  }
+  return "ran";
+}
+
+Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int threads) {
+  Parallelism p;
+  cores = std::max(cores, 1);
+  const int n = static_cast<int>(std::min<std::size_t>(runs, 1 << 20));
+  if (jobs > 0) {
+    p.jobs = std::max(1, std::min(jobs, std::max(n, 1)));
+    p.threads = threads > 0 ? threads : std::max(1, cores / p.jobs);
+    p.how = "--jobs " + std::to_string(jobs) + ": " + std::to_string(p.jobs) + " run(s) at a time, " +
+            std::to_string(p.threads) + " thread(s) each";
+    return p;
+  }
+  if (threads > 0) {
+    p.threads = threads;
+    p.jobs = std::max(1, std::min(std::max(n, 1), cores / threads));
+    p.how = std::to_string(p.jobs) + " run(s) at a time with --threads " + std::to_string(threads);
+    return p;
+  }
+  if (n == 0) {
+    p.how = "nothing to run: every planned run is stored";
+  } else if (n >= 2) {
+    p.jobs = std::min(n, cores);
+    p.threads = std::max(1, cores / p.jobs);
+    p.how = std::to_string(p.jobs) + " runs at a time, " + std::to_string(p.threads) +
+            " thread(s) each: runs are independent, and a run's probes and cell sort are serial, "
+            "so whole runs per core use the cores better than threads inside one run";
+  } else {
+    p.jobs = 1;
+    p.threads = cores;
+    p.how = "one run with " + std::to_string(cores) + " threads (one run to do)";
+  }
+  return p;
+}
+
+std::vector<bool> stored_runs(const Plan& plan, db::Store& store) {
+  std::vector<bool> out;
+  for (const auto& r : plan.runs) out.push_back(store.find_run(r.hash).has_value());
+  return out;
+}
+
+StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt) {
+  const auto t0 = Clock::now();
+  StudyReport rep;
+  rep.name = plan.spec.name;
+  rep.planned = plan.runs.size();
+  rep.outcomes.resize(plan.runs.size());
+  rep.study_id = store.ensure_study(plan.spec.name, to_string(plan.spec.type), plan.spec.source.dump(),
+                                    plan.spec_hash);
+
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    if (auto rec = store.find_run(plan.runs[k].hash)) {
+      auto& o = rep.outcomes[k];
+      o.status = RunStatus::reused;
+      o.run_id = rec->id;
+      o.result = result_from_record(*rec);
+      store.link_run(rep.study_id, rec->id, plan.runs[k].point.dump());
+      ++rep.reused;
+    } else {
+      todo.push_back(k);
+    }
+  }
+  const int cores = opt.cores > 0 ? opt.cores : omp_get_num_procs();
+  rep.parallel = choose_parallelism(todo.size(), cores, opt.jobs, opt.threads);
+
+  std::mutex mu;  // guards the store, the report and the progress state
+  StudyProgress prog;
+  prog.total = rep.planned;
+  prog.done = prog.reused = rep.reused;
+  std::map<std::size_t, double> running;
+  double ran_wall = 0;
+  std::size_t ran_count = 0;
+  auto last_report = Clock::now() - std::chrono::hours(1);
+  // Called with mu held.
+  auto report = [&](bool force) {
+    if (!opt.progress) return;
+    const auto now = Clock::now();
+    if (!force && std::chrono::duration<double>(now - last_report).count() < opt.progress_interval_s)
+      return;
+    last_report = now;
+    prog.running.clear();
+    for (const auto& [k, f] : running) prog.running.push_back({k, f});
+    prog.wall_s = std::chrono::duration<double>(now - t0).count();
+    const std::size_t left = prog.total - prog.done;
+    if (ran_count > 0) {
+      double in_flight = 0;
+      for (const auto& [k, f] : running) in_flight += std::min(f, 1.0);
+      prog.eta_s = ran_wall / ran_count * (static_cast<double>(left) - in_flight) /
+                   rep.parallel.jobs;
+      prog.eta_s = std::max(prog.eta_s, 0.0);
+    } else {
+      prog.eta_s = -1;
+    }
+    opt.progress(prog);
+  };
+  {
+    std::lock_guard<std::mutex> lk(mu);
+    report(true);
+  }
+
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t slot = next.fetch_add(1);
+      if (slot >= todo.size()) return;
+      const std::size_t k = todo[slot];
+      const PlannedRun& pr = plan.runs[k];
+      core::Scene scene = pr.scene;
+      scene.threads = static_cast<unsigned>(rep.parallel.threads);
+      const double t_end = std::max(expected_end(scene), 1e-300);
+      {
+        std::lock_guard<std::mutex> lk(mu);
+        running[k] = 0;
+        report(false);
+      }
+      const std::string started = db::utc_now();
+      RunOutcome o;
+      try {
+        core::Simulation<2> sim(scene);
+        o.result = sim.run([&](const core::Progress& p) {
+          std::lock_guard<std::mutex> lk(mu);
+          running[k] = p.t / t_end;
+          report(false);
+        });
+        const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
+        o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
+        if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
+        std::lock_guard<std::mutex> lk(mu);
+        o.run_id = store.store_run(rec, samples_of(o.result), rep.study_id, pr.point.dump());
+        o.result.samples.clear();  // stored; the report keeps the summary
+      } catch (const std::exception& e) {
+        o.status = RunStatus::failed;
+        o.error = e.what();
+      }
+      std::lock_guard<std::mutex> lk(mu);
+      running.erase(k);
+      ++prog.done;
+      if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
+      if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
+      ran_wall += o.result.wall_s;
+      ++ran_count;
+      rep.outcomes[k] = std::move(o);
+      report(true);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (plan.spec.type != StudyType::sweep && !plan.runs.empty()) finish_calibration(plan, store, rep);
+  return rep;
+}
+
+}  // namespace dca::studies
