@@ -100,14 +100,14 @@ int main(int argc, char** argv) {
   study->add_option("--db", db_path, "SQLite store (created if absent)")->capture_default_str();
   study->add_option("--jobs", jobs, "runs at a time (0 = one per core while runs remain)")
       ->check(CLI::Range(0, 256));
-  study->add_flag("--plan", plan_only, "list the planned runs and whether each is stored; run nothing");
+  study->add_flag("--plan", plan_only,
+                  "list the planned runs and whether each is stored; run nothing");
   add_common(study);
 
   std::string ex_table = "samples", ex_format = "csv", ex_study, ex_out;
   auto* exp = app.add_subcommand("export", "write a table of the store as CSV or JSON");
   exp->add_option("--db", db_path, "SQLite store")->required();
-  exp->add_option("--table", ex_table,
-                  "studies, runs, study_runs, samples, calibrations or fits")
+  exp->add_option("--table", ex_table, "studies, runs, study_runs, samples, calibrations or fits")
       ->capture_default_str();
   exp->add_option("--format", ex_format, "csv or json")->capture_default_str();
   exp->add_option("--study", ex_study, "only the rows of this study (by name)");

@@ -66,8 +66,8 @@ void write_out(const std::string& out, const json& j, bool csv_gamma) {
     f << "alpha1,gamma,gamma_std,radius,pressure_bulk,shape_error,steps,t,wall_s,termination\n";
     for (const auto& p : j["points"])
       f << num(p["alpha1"]) << ',' << num(p["gamma"]) << ',' << num(p["gamma_std"]) << ','
-        << num(p["radius"]) << ',' << num(p["pressure_bulk"]) << ',' << num(p["shape_error"])
-        << ',' << p["steps"].get<long>() << ',' << num(p["t"]) << ',' << num(p["wall_s"]) << ','
+        << num(p["radius"]) << ',' << num(p["pressure_bulk"]) << ',' << num(p["shape_error"]) << ','
+        << p["steps"].get<long>() << ',' << num(p["t"]) << ',' << num(p["wall_s"]) << ','
         << p["termination"].get<std::string>() << '\n';
   } else {
     f << j.dump(2) << '\n';
@@ -80,8 +80,8 @@ void print_gamma(const json& j) {
               "R [mm]", "shape_err", "steps", "wall [s]", "termination");
   for (const auto& p : j["points"])
     std::printf("%12.4g %12.5g %10.2g %10.4f %10.4f %8ld %8.1f  %s\n", num(p["alpha1"]),
-                num(p["gamma"]), num(p["gamma_std"]), num(p["radius"]) * 1e3,
-                num(p["shape_error"]), p["steps"].get<long>(), num(p["wall_s"]),
+                num(p["gamma"]), num(p["gamma_std"]), num(p["radius"]) * 1e3, num(p["shape_error"]),
+                p["steps"].get<long>(), num(p["wall_s"]),
                 p["termination"].get<std::string>().c_str());
   const json& f = j["fit"];
   std::printf(
@@ -114,8 +114,8 @@ void print_theta(const json& j, double L0) {
               "right", "+-", "rms [L0]", "foot[L0]", "steps", "wall [s]", "termination");
   for (const auto& p : j["points"])
     std::printf("%12.4g %9.2f %9.2f %9.2f %8.2f %9.2f %9.1f %8ld %8.1f  %s\n", num(p["alpha2"]),
-                num(p["theta_s"]), num(p["theta_left"]), num(p["theta_right"]),
-                num(p["theta_std"]), 0.5 * (num(p["rms_left"]) + num(p["rms_right"])) / L0,
+                num(p["theta_s"]), num(p["theta_left"]), num(p["theta_right"]), num(p["theta_std"]),
+                0.5 * (num(p["rms_left"]) + num(p["rms_right"])) / L0,
                 std::max(num(p["foot_left"]), num(p["foot_right"])) / L0, p["steps"].get<long>(),
                 num(p["wall_s"]), p["termination"].get<std::string>().c_str());
   const json& f = j["fit"];

@@ -2,6 +2,7 @@
 // dca export: a table of the store as CSV or JSON.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "cli/verbs.hpp"
+#include "core/scene_io/scene_json.hpp"
 #include "db/store.hpp"
 #include "studies/planner.hpp"
 #include "studies/study_runner.hpp"
@@ -58,9 +60,14 @@ studies::StudyProgressFn study_progress(const std::string& name, bool enabled) {
 std::string point_text(const json& point) {
   std::string s;
   for (auto it = point.begin(); it != point.end(); ++it) {
-    std::string k = it.key();
-    const auto dot = k.rfind('.');
-    if (dot != std::string::npos && k.find('/') == std::string::npos) k = k.substr(dot + 1);
+    // "forces.pair_force.alpha2/forces.pair_force.alpha1" -> "alpha2/alpha1"
+    std::string k, key = it.key();
+    for (std::size_t s0 = 0, e; s0 <= key.size(); s0 = e + 1) {
+      e = std::min(key.find('/', s0), key.size());
+      const std::string part = key.substr(s0, e - s0);
+      k += (k.empty() ? "" : "/") +
+           part.substr(part.rfind('.') == std::string::npos ? 0 : part.rfind('.') + 1);
+    }
     if (!s.empty()) s += ' ';
     char num[32];
     if (it->is_number()) std::snprintf(num, sizeof num, "%.4g", it->get<double>());
@@ -115,14 +122,19 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
                       {"stored", static_cast<bool>(stored[k])},
                       {"point", plan.runs[k].point}});
     }
-    const auto par = studies::choose_parallelism(plan.runs.size() - n_stored,
-                                                 static_cast<int>(std::thread::hardware_concurrency()),
-                                                 jobs, static_cast<int>(c.threads));
-    json j = {{"study", spec.name}, {"type", studies::to_string(spec.type)},
-              {"scene", spec.scene_path}, {"planned", plan.runs.size()},
-              {"stored", n_stored}, {"to_run", plan.runs.size() - n_stored},
-              {"jobs", par.jobs}, {"threads_per_run", par.threads}, {"parallel", par.how},
-              {"calibrations", plan.calibrations}, {"runs", runs}};
+    const auto par = studies::choose_parallelism(
+        plan.runs.size() - n_stored, studies::default_cores(), jobs, static_cast<int>(c.threads));
+    json j = {{"study", spec.name},
+              {"type", studies::to_string(spec.type)},
+              {"scene", spec.scene_path},
+              {"planned", plan.runs.size()},
+              {"stored", n_stored},
+              {"to_run", plan.runs.size() - n_stored},
+              {"jobs", par.jobs},
+              {"threads_per_run", par.threads},
+              {"parallel", par.how},
+              {"calibrations", plan.calibrations},
+              {"runs", runs}};
     if (!spec.cost.empty()) j["cost"] = spec.cost;
     if (c.json_out || !print) return j;
     std::printf("study %s (%s), scene %s: %zu runs, %zu stored, %zu to run\n", spec.name.c_str(),
@@ -148,11 +160,14 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
                  plan.runs.size(), db_path.c_str());
   const auto rep = studies::run_study(plan, store, opt);
   if (!c.quiet && isatty(fileno(stderr))) std::fputc('\n', stderr);
-  if (!c.quiet) std::fprintf(stderr, "[study %s] %s\n", spec.name.c_str(), rep.parallel.how.c_str());
+  if (!c.quiet)
+    std::fprintf(stderr, "[study %s] %s\n", spec.name.c_str(), rep.parallel.how.c_str());
 
   json runs = json::array();
+  std::size_t unstable = 0;  // stored runs (reused or new) that ended unstable
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const auto& o = rep.outcomes[k];
+    if (o.run_id && core::is_failure(o.result.reason)) ++unstable;
     json summary = json::object();
     for (const auto& [key, v] : o.result.summary) summary[key] = finite(v);
     json r = {{"index", k + 1},
@@ -166,11 +181,20 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
     if (!o.error.empty()) r["error"] = o.error;
     runs.push_back(r);
   }
-  json j = {{"study", spec.name},       {"study_id", rep.study_id},  {"db", db_path},
-            {"planned", rep.planned},   {"reused", rep.reused},      {"ran", rep.ran},
-            {"failed", rep.failed},     {"wall_s", rep.wall_s},      {"jobs", rep.parallel.jobs},
-            {"threads_per_run", rep.parallel.threads}, {"parallel", rep.parallel.how},
-            {"calibrations", plan.calibrations}, {"runs", runs}};
+  json j = {{"study", spec.name},
+            {"study_id", rep.study_id},
+            {"db", db_path},
+            {"planned", rep.planned},
+            {"reused", rep.reused},
+            {"ran", rep.ran},
+            {"failed", rep.failed},
+            {"wall_s", rep.wall_s},
+            {"jobs", rep.parallel.jobs},
+            {"threads_per_run", rep.parallel.threads},
+            {"parallel", rep.parallel.how},
+            {"unstable", unstable},
+            {"calibrations", plan.calibrations},
+            {"runs", runs}};
   if (!rep.calibration.is_null()) {
     j["calibration"] = rep.calibration;
     j["calibration_id"] = rep.calibration_id;
@@ -181,6 +205,11 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
   std::printf("study %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s (database %s)\n",
               spec.name.c_str(), rep.planned, rep.reused, rep.ran, rep.failed, rep.wall_s,
               db_path.c_str());
+  if (unstable)
+    std::printf(
+        "%zu stored run(s) ended unstable (a rerun reuses them: the engine is "
+        "deterministic; change the scene to retry)\n",
+        unstable);
   std::printf("%5s %7s %-7s %-14s %9s  %-44s %s\n", "run", "run_id", "status", "termination",
               "wall [s]", "result", "point");
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
@@ -195,14 +224,93 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
   return j;
 }
 
+// A suite spec ({"name", "description", "cost", "steps": [spec files]}) runs its
+// steps in order into one store, so a later step can use an earlier one's
+// calibration.
 int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
               const Common& c) {
-  const studies::StudySpec spec = studies::load_study_spec(spec_path);
-  const json j = run_study_spec(spec, db_path, plan_only, jobs, c, true);
-  if (c.json_out) std::cout << j.dump(2) << "\n";
-  if (plan_only) return 0;
-  if (j.contains("calibration_error")) return 1;
-  return j["failed"].get<std::size_t>() > 0 ? 2 : 0;
+  json raw;
+  try {
+    raw = core::read_json_file(spec_path);
+  } catch (const std::exception& e) {
+    throw studies::SpecError(std::string("study spec: ") + e.what());
+  }
+  if (!(raw.is_object() && raw.contains("steps"))) {
+    const studies::StudySpec spec = studies::load_study_spec(spec_path);
+    const json j = run_study_spec(spec, db_path, plan_only, jobs, c, true);
+    if (c.json_out) std::cout << j.dump(2) << "\n";
+    if (plan_only) return 0;
+    if (j.contains("calibration_error")) return 1;
+    return j["failed"].get<std::size_t>() > 0 || j["unstable"].get<std::size_t>() > 0 ? 2 : 0;
+  }
+  const std::string label = "study spec '" + spec_path + "'";
+  for (auto it = raw.begin(); it != raw.end(); ++it)
+    if (it.key() != "name" && it.key() != "description" && it.key() != "cost" &&
+        it.key() != "steps")
+      throw studies::SpecError(label + ": /" + it.key() +
+                               ": unknown key in a suite; known keys: name description cost steps");
+  if (!raw["steps"].is_array() || raw["steps"].empty())
+    throw studies::SpecError(label + ": /steps: expected a non-empty list of study spec files");
+  const auto dir = std::filesystem::path(spec_path).parent_path();
+  std::vector<std::string> files;
+  for (std::size_t k = 0; k < raw["steps"].size(); ++k) {
+    const json& f = raw["steps"][k];
+    if (!f.is_string())
+      throw studies::SpecError(label + ": /steps/" + std::to_string(k) + ": expected a file name");
+    std::filesystem::path p = f.get<std::string>();
+    if (p.is_relative()) p = dir / p;
+    if (!std::filesystem::exists(p))
+      throw studies::SpecError(label + ": /steps/" + std::to_string(k) + ": no file '" +
+                               p.string() + "'");
+    files.push_back(p.lexically_normal().string());
+  }
+  // Every step's spec is read (and so checked) before anything runs.
+  std::vector<studies::StudySpec> specs;
+  for (const auto& f : files) specs.push_back(studies::load_study_spec(f));
+  const auto t0 = std::chrono::steady_clock::now();
+  json steps = json::array();
+  std::size_t planned = 0, reused = 0, ran = 0, failed = 0, unstable = 0;
+  int rc = 0;
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    if (!c.json_out)
+      std::printf("%s== step %zu/%zu: %s\n", k ? "\n" : "", k + 1, specs.size(),
+                  specs[k].name.c_str());
+    std::fflush(stdout);
+    json j;
+    try {
+      j = run_study_spec(specs[k], db_path, plan_only, jobs, c, true);
+    } catch (const studies::SpecError& e) {
+      // A later step may need a calibration an earlier step has not stored yet.
+      if (!plan_only || specs[k].use_calibrations.empty()) throw;
+      j = {{"study", specs[k].name}, {"planned_after_earlier_steps", e.what()}};
+      if (!c.json_out) std::printf("planned once the earlier steps have stored: %s\n", e.what());
+    }
+    if (j.contains("planned")) planned += j["planned"].get<std::size_t>();
+    if (!plan_only) {
+      reused += j["reused"].get<std::size_t>();
+      ran += j["ran"].get<std::size_t>();
+      failed += j["failed"].get<std::size_t>();
+      unstable += j["unstable"].get<std::size_t>();
+      if (j.contains("calibration_error")) rc = 1;
+    }
+    steps.push_back(j);
+    if (rc) break;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  json out = {{"study", raw.value("name", spec_path)},
+              {"db", db_path},
+              {"steps", steps},
+              {"planned", planned},
+              {"wall_s", wall}};
+  if (!plan_only)
+    out["reused"] = reused, out["ran"] = ran, out["failed"] = failed, out["unstable"] = unstable;
+  if (c.json_out)
+    std::cout << out.dump(2) << "\n";
+  else if (!plan_only)
+    std::printf("\nsuite %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s\n",
+                out["study"].get<std::string>().c_str(), planned, reused, ran, failed, wall);
+  if (rc || plan_only) return rc;
+  return failed + unstable > 0 ? 2 : 0;
 }
 
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,

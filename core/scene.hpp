@@ -232,7 +232,7 @@ struct Scene {
   // only through the seed, since a run is otherwise deterministic.
   double jitter = 0.0;
   int seed = 0;
-  unsigned threads = 0;         // OpenMP threads; 0 = runtime default
+  unsigned threads = 0;  // OpenMP threads; 0 = runtime default
 };
 
 }  // namespace dca::core

@@ -35,9 +35,7 @@ class Statement {
   Statement& bind(int k, const std::string& v);
   Statement& bind(int k, const char* v) { return bind(k, std::string(v)); }
   Statement& bind_null(int k);
-  Statement& bind(int k, const std::optional<double>& v) {
-    return v ? bind(k, *v) : bind_null(k);
-  }
+  Statement& bind(int k, const std::optional<double>& v) { return v ? bind(k, *v) : bind_null(k); }
   // True while a row is available; false when done.
   bool step();
   // Runs a statement that returns no rows, then resets it for reuse.

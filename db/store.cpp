@@ -98,17 +98,16 @@ struct Named {
   std::vector<const char*> keys;
 };
 const std::vector<Named>& named_columns() {
-  static const std::vector<Named> n{
-      {"theta_left", {"theta_left"}},
-      {"theta_right", {"theta_right"}},
-      {"theta_mean", {"theta_mean"}},
-      {"contact_left", {"x_contact_left", "y_contact_left"}},
-      {"contact_right", {"x_contact_right", "y_contact_right"}},
-      {"v_t", {"v_t"}},
-      {"ca", {"ca"}},
-      {"gamma", {"gamma"}},
-      {"radius", {"radius"}},
-      {"pressure_bulk", {"pressure_bulk"}}};
+  static const std::vector<Named> n{{"theta_left", {"theta_left"}},
+                                    {"theta_right", {"theta_right"}},
+                                    {"theta_mean", {"theta_mean"}},
+                                    {"contact_left", {"x_contact_left", "y_contact_left"}},
+                                    {"contact_right", {"x_contact_right", "y_contact_right"}},
+                                    {"v_t", {"v_t"}},
+                                    {"ca", {"ca"}},
+                                    {"gamma", {"gamma"}},
+                                    {"radius", {"radius"}},
+                                    {"pressure_bulk", {"pressure_bulk"}}};
   return n;
 }
 
@@ -199,8 +198,7 @@ void Store::migrate(Database& db, int target) {
   const int from = db.user_version();
   if (from > n)
     throw DbError("database '" + db.path() + "' has schema version " + std::to_string(from) +
-                  ", newer than this dca (" + std::to_string(n) +
-                  "): use the dca that wrote it");
+                  ", newer than this dca (" + std::to_string(n) + "): use the dca that wrote it");
   for (int v = from; v < target; ++v) db.exec(kMigrations[v]);
   if (target > from) db.exec("PRAGMA user_version = " + std::to_string(target) + ";");
   tx.commit();
@@ -227,8 +225,8 @@ std::int64_t Store::ensure_study(const std::string& name, const std::string& typ
 
 namespace {
 StudyRecord read_study(Statement& st) {
-  return {st.column_int(0), st.column_text(1), st.column_text(2), st.column_text(3),
-          st.column_text(4), st.column_text(5)};
+  return {st.column_int(0),  st.column_text(1), st.column_text(2),
+          st.column_text(3), st.column_text(4), st.column_text(5)};
 }
 }  // namespace
 
@@ -242,7 +240,8 @@ std::optional<StudyRecord> Store::study(const std::string& name) {
 }
 
 std::vector<StudyRecord> Store::studies() {
-  Statement st(db_, "SELECT id, name, type, spec_json, spec_hash, created FROM studies ORDER BY id");
+  Statement st(db_,
+               "SELECT id, name, type, spec_json, spec_hash, created FROM studies ORDER BY id");
   std::vector<StudyRecord> out;
   while (st.step()) out.push_back(read_study(st));
   return out;
@@ -256,8 +255,7 @@ std::optional<RunRecord> Store::find_run(const std::string& hash) {
 }
 
 std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord>& samples,
-                              std::optional<std::int64_t> study_id,
-                              const std::string& point_json) {
+                              std::optional<std::int64_t> study_id, const std::string& point_json) {
   Transaction tx(db_);
   std::int64_t id = 0;
   {
@@ -301,8 +299,8 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
     }
   }
   if (study_id) {
-    Statement link(db_,
-                   "INSERT OR IGNORE INTO study_runs (study_id, run_id, point_json) VALUES (?, ?, ?)");
+    Statement link(
+        db_, "INSERT OR IGNORE INTO study_runs (study_id, run_id, point_json) VALUES (?, ?, ?)");
     link.bind(1, *study_id).bind(2, id).bind(3, point_json).run();
   }
   tx.commit();
@@ -310,8 +308,8 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
 }
 
 void Store::link_run(std::int64_t study_id, std::int64_t run_id, const std::string& point_json) {
-  Statement link(db_,
-                 "INSERT OR IGNORE INTO study_runs (study_id, run_id, point_json) VALUES (?, ?, ?)");
+  Statement link(
+      db_, "INSERT OR IGNORE INTO study_runs (study_id, run_id, point_json) VALUES (?, ?, ?)");
   link.bind(1, study_id).bind(2, run_id).bind(3, point_json).run();
 }
 
@@ -399,8 +397,8 @@ std::vector<ResultRecord> Store::fits() {
 }
 
 const std::vector<std::string>& Store::exportable_tables() {
-  static const std::vector<std::string> t{"studies",      "runs", "study_runs", "samples",
-                                          "calibrations", "fits"};
+  static const std::vector<std::string> t{"studies", "runs",         "study_runs",
+                                          "samples", "calibrations", "fits"};
   return t;
 }
 
@@ -422,7 +420,9 @@ Table Store::table(const std::string& name, std::optional<std::int64_t> study_id
     else
       sql += " WHERE study_id = ?1";
   }
-  sql += name == "samples" ? " ORDER BY run_id, seq" : name == "study_runs" ? " ORDER BY study_id, run_id" : " ORDER BY id";
+  sql += name == "samples"      ? " ORDER BY run_id, seq"
+         : name == "study_runs" ? " ORDER BY study_id, run_id"
+                                : " ORDER BY id";
   Statement st(db_, sql);
   if (study_id) st.bind(1, *study_id);
   Table t;

@@ -17,16 +17,16 @@ namespace dca::db {
 
 struct RunRecord {
   std::int64_t id = 0;
-  std::string hash;          // SHA-256 of the canonical resolved scene + engine version
+  std::string hash;  // SHA-256 of the canonical resolved scene + engine version
   std::string scene_name;
-  std::string scene_json;    // the fully resolved scene
+  std::string scene_json;  // the fully resolved scene
   std::string engine_version, git_hash, build_type;
   int threads = 0;
   std::string started, finished;  // UTC, ISO 8601
   double wall_s = 0, t_end = 0;
   std::int64_t steps = 0, particles = 0;
   std::string termination, detail;
-  std::string summary_json = "{}";   // the run's measured quantities
+  std::string summary_json = "{}";  // the run's measured quantities
   std::string warnings_json = "[]";
 };
 
@@ -74,7 +74,7 @@ class Store {
   explicit Store(const std::string& path);
 
   // Applies the migrations from the file's version up to `target` (tests build
-  // older schemas with it). Each migration is one transaction.
+  // older schemas with it). All pending migrations run in one transaction.
   static void migrate(Database& db, int target = kSchemaVersion);
 
   Database& database() { return db_; }

@@ -117,7 +117,8 @@ double gamma_from_calibration(const json& j, double alpha1, const std::string& w
   for (const auto& p : j["points"]) {
     if (!p.contains("alpha1") || !p.contains("gamma") || !p["alpha1"].is_number())
       throw std::invalid_argument(where + ": a point lacks a numeric alpha1");
-    if (p["gamma"].is_number()) pts.emplace_back(p["alpha1"].get<double>(), p["gamma"].get<double>());
+    if (p["gamma"].is_number())
+      pts.emplace_back(p["alpha1"].get<double>(), p["gamma"].get<double>());
   }
   std::sort(pts.begin(), pts.end());
   for (std::size_t k = 0; k + 1 < pts.size(); ++k)
@@ -126,8 +127,8 @@ double gamma_from_calibration(const json& j, double alpha1, const std::string& w
       return pts[k].second + f * (pts[k + 1].second - pts[k].second);
     }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "alpha1 = %g J is outside the calibrated range [%g, %g] J",
-                alpha1, pts.empty() ? NAN : pts.front().first, pts.empty() ? NAN : pts.back().first);
+  std::snprintf(buf, sizeof buf, "alpha1 = %g J is outside the calibrated range [%g, %g] J", alpha1,
+                pts.empty() ? NAN : pts.front().first, pts.empty() ? NAN : pts.back().first);
   throw std::invalid_argument(where + ": " + buf);
 }
 

@@ -1,5 +1,6 @@
 #include "studies/planner.hpp"
 
+#include <map>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -84,8 +85,8 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
     const auto rec = store->latest_calibration(kind);
     const std::string where = std::string("the store's latest ") + kind + " calibration";
     if (!rec)
-      throw SpecError(label + ": /use_calibrations: " + where.substr(4) +
-                      " is missing: run the " + kind + " study (or dca calibrate --db) first");
+      throw SpecError(label + ": /use_calibrations: " + where.substr(4) + " is missing: run the " +
+                      kind + " study (or dca calibrate --db) first");
     const json r = json::parse(rec->result_json);
     try {
       if (name == "alpha1") {
@@ -97,7 +98,8 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
         set_param(base, "forces.pair_force.alpha2", a2);
         plan.calibrations["alpha2"] = {{"value", a2}, {"calibration_id", rec->id}};
         if (r.contains("target_theta"))
-          plan.calibrations["theta_s"] = {{"value", r["target_theta"]}, {"calibration_id", rec->id}};
+          plan.calibrations["theta_s"] = {{"value", r["target_theta"]},
+                                          {"calibration_id", rec->id}};
       } else {
         st_cal = r;
         plan.calibrations["gamma"] = {{"calibration_id", rec->id}};
@@ -141,10 +143,12 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
           run.point[l.param] = v;
         }
         if (st_cal) {
-          const double a1 = number_param(resolved(), "forces.pair_force.alpha1", where);
-          const double g = gamma_from_calibration(*st_cal, a1, "the store's surface_tension calibration");
           if (!j.contains("probes") || !j["probes"].contains("tube"))
-            throw SpecError(where + ": /use_calibrations: gamma is for a tube probe's Ca; the scene has none");
+            throw SpecError(
+                where + ": /use_calibrations: gamma is for a tube probe's Ca; the scene has none");
+          const double a1 = number_param(resolved(), "forces.pair_force.alpha1", where);
+          const double g =
+              gamma_from_calibration(*st_cal, a1, "the store's surface_tension calibration");
           set_param(j, "probes.tube.gamma", g);
           run.point["probes.tube.gamma"] = g;
         }
@@ -158,16 +162,32 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
       } catch (const std::invalid_argument& e) {
         throw SpecError(where + ": " + e.what());
       }
+      if (spec.type == StudyType::surface_tension && !run.scene.droplet_probe)
+        throw SpecError(
+            label + ": /scene: a surface_tension study needs a droplet probe (/probes/droplet)");
+      if (spec.type == StudyType::contact_angle && !run.scene.sessile_probe)
+        throw SpecError(label +
+                        ": /scene: a contact_angle study needs a sessile probe (/probes/sessile)");
+      if (spec.type != StudyType::sweep && !run.scene.forces.pair_force)
+        throw SpecError(label + ": /scene: a calibration needs a pair_force");
       run.hash = run_hash(run.scene);
       plan.runs.push_back(std::move(run));
     }
   }
   if (spec.repeats > 1 && !plan.runs.empty()) {
-    const json* jit = value_at(core::scene_to_json(plan.runs.front().scene), "geometry.jitter");
-    if (!jit || !jit->is_number() || !(jit->get<double>() > 0))
-      throw SpecError(label + ": /repeats: the engine is deterministic, so repeats differ only "
-                              "through the initial perturbation: set geometry.jitter > 0 "
-                              "(/set) for repeats > 1");
+    if (!(plan.runs.front().scene.jitter > 0))
+      throw SpecError(label +
+                      ": /repeats: the engine is deterministic, so repeats differ only "
+                      "through the initial perturbation: set geometry.jitter > 0 "
+                      "(/set) for repeats > 1");
+  }
+  std::map<std::string, std::size_t> seen;
+  for (const auto& r : plan.runs) {
+    const auto [it, fresh] = seen.emplace(r.hash, r.index);
+    if (!fresh)
+      throw SpecError(label + ": runs " + std::to_string(it->second + 1) + " and " +
+                      std::to_string(r.index + 1) +
+                      " are the same scene (a value repeats in /vary)");
   }
   return plan;
 }

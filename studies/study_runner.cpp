@@ -76,8 +76,6 @@ db::RunRecord record_of(const PlannedRun& p, const core::RunResult& r, int threa
   rec.detail = r.detail;
   json summary = json::object();
   for (const auto& [k, v] : r.summary) summary[k] = finite_or_null(v);
-  summary["neighbours_mean"] = r.neighbours_mean;
-  if (p.scene.tube_probe) summary["gamma"] = p.scene.tube_probe->gamma;
   rec.summary_json = summary.dump();
   rec.warnings_json = json(r.warnings).dump();
   return rec;
@@ -95,7 +93,8 @@ std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
 double expected_end(const core::Scene& s) {
   double t = s.time.t_max;
   if (s.substrate && s.substrate->speed > 0)
-    t = std::min(t, s.substrate->settle + s.substrate->ramp + s.substrate->travel / s.substrate->speed);
+    t = std::min(
+        t, s.substrate->settle + s.substrate->ramp + s.substrate->travel / s.substrate->speed);
   return t;
 }
 
@@ -143,6 +142,10 @@ void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
 
 }  // namespace
 
+int default_cores() {
+  return omp_get_num_procs();
+}
+
 const char* to_string(RunStatus s) {
   switch (s) {
     case RunStatus::reused:
@@ -162,8 +165,8 @@ Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int thread
   if (jobs > 0) {
     p.jobs = std::max(1, std::min(jobs, std::max(n, 1)));
     p.threads = threads > 0 ? threads : std::max(1, cores / p.jobs);
-    p.how = "--jobs " + std::to_string(jobs) + ": " + std::to_string(p.jobs) + " run(s) at a time, " +
-            std::to_string(p.threads) + " thread(s) each";
+    p.how = "--jobs " + std::to_string(jobs) + ": " + std::to_string(p.jobs) +
+            " run(s) at a time, " + std::to_string(p.threads) + " thread(s) each";
     return p;
   }
   if (threads > 0) {
@@ -200,8 +203,8 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
   rep.name = plan.spec.name;
   rep.planned = plan.runs.size();
   rep.outcomes.resize(plan.runs.size());
-  rep.study_id = store.ensure_study(plan.spec.name, to_string(plan.spec.type), plan.spec.source.dump(),
-                                    plan.spec_hash);
+  rep.study_id = store.ensure_study(plan.spec.name, to_string(plan.spec.type),
+                                    plan.spec.source.dump(), plan.spec_hash);
 
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
@@ -216,7 +219,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       todo.push_back(k);
     }
   }
-  const int cores = opt.cores > 0 ? opt.cores : omp_get_num_procs();
+  const int cores = opt.cores > 0 ? opt.cores : default_cores();
   rep.parallel = choose_parallelism(todo.size(), cores, opt.jobs, opt.threads);
 
   std::mutex mu;  // guards the store, the report and the progress state
@@ -231,7 +234,8 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
   auto report = [&](bool force) {
     if (!opt.progress) return;
     const auto now = Clock::now();
-    if (!force && std::chrono::duration<double>(now - last_report).count() < opt.progress_interval_s)
+    if (!force &&
+        std::chrono::duration<double>(now - last_report).count() < opt.progress_interval_s)
       return;
     last_report = now;
     prog.running.clear();
@@ -241,8 +245,8 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
     if (ran_count > 0) {
       double in_flight = 0;
       for (const auto& [k, f] : running) in_flight += std::min(f, 1.0);
-      prog.eta_s = ran_wall / ran_count * (static_cast<double>(left) - in_flight) /
-                   rep.parallel.jobs;
+      prog.eta_s =
+          ran_wall / ran_count * (static_cast<double>(left) - in_flight) / rep.parallel.jobs;
       prog.eta_s = std::max(prog.eta_s, 0.0);
     } else {
       prog.eta_s = -1;
@@ -278,6 +282,9 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
           running[k] = p.t / t_end;
           report(false);
         });
+        // The report shows what a reused run would show: the stored summary.
+        o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
+        if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
         const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
         o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
         if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
@@ -305,7 +312,8 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
   for (auto& t : pool) t.join();
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (plan.spec.type != StudyType::sweep && !plan.runs.empty()) finish_calibration(plan, store, rep);
+  if (plan.spec.type != StudyType::sweep && !plan.runs.empty())
+    finish_calibration(plan, store, rep);
   return rep;
 }
 

@@ -45,6 +45,9 @@ struct RunOutcome {
   std::string error;        // why a failed run failed
 };
 
+// The cores a study uses when not told: the processors OpenMP sees.
+int default_cores();
+
 struct Parallelism {
   int jobs = 1, threads = 1;
   std::string how;

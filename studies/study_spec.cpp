@@ -57,7 +57,8 @@ std::vector<json> range_values(const json& r, const std::string& path) {
   std::string spacing = "linear";
   if (r.contains("spacing")) spacing = jf::string_at(r["spacing"], path + "/spacing");
   if (spacing != "linear" && spacing != "log")
-    throw core::SceneError(path + "/spacing", "unknown spacing '" + spacing + "'; allowed linear, log");
+    throw core::SceneError(path + "/spacing",
+                           "unknown spacing '" + spacing + "'; allowed linear, log");
   if (spacing == "log" && !(from > 0 && to > 0))
     throw core::SceneError(path, "log spacing needs from > 0 and to > 0");
   const int n = static_cast<int>(count);
@@ -75,11 +76,13 @@ std::vector<json> range_values(const json& r, const std::string& path) {
 
 VaryAxis parse_axis(const json& a, const std::string& path) {
   jf::check_keys(a, path, {"param", "values", "range", "times"});
-  if (!a.contains("param")) throw core::SceneError(path + "/param", "required: the scene parameter");
+  if (!a.contains("param"))
+    throw core::SceneError(path + "/param", "required: the scene parameter");
   VaryAxis ax;
   ax.param = param_at(a["param"], path + "/param");
-  if (a.contains("values") == a.contains("range"))
-    throw core::SceneError(path, "give exactly one of 'values' (a list) and 'range'");
+  if (!a.contains("values") && !a.contains("range"))
+    throw core::SceneError(path, "give 'values' (a list), 'range', or both (range first)");
+  if (a.contains("range")) ax.values = range_values(a["range"], path + "/range");
   if (a.contains("values")) {
     const json& v = a["values"];
     if (!v.is_array() || v.empty())
@@ -89,12 +92,10 @@ VaryAxis parse_axis(const json& a, const std::string& path) {
       if (v[k].is_number())
         jf::number_at(v[k], p);
       else if (!v[k].is_string())
-        throw core::SceneError(p, std::string("expected a number or a string, got ") +
-                                      v[k].type_name());
+        throw core::SceneError(
+            p, std::string("expected a number or a string, got ") + v[k].type_name());
       ax.values.push_back(v[k]);
     }
-  } else {
-    ax.values = range_values(a["range"], path + "/range");
   }
   if (a.contains("times")) {
     ax.times = param_at(a["times"], path + "/times");
@@ -111,7 +112,8 @@ StudyType type_at(const json& v, const std::string& path) {
   if (t == "sweep") return StudyType::sweep;
   if (t == "surface_tension") return StudyType::surface_tension;
   if (t == "contact_angle") return StudyType::contact_angle;
-  throw core::SceneError(path, "unknown type '" + t + "'; allowed sweep, surface_tension, contact_angle");
+  throw core::SceneError(path,
+                         "unknown type '" + t + "'; allowed sweep, surface_tension, contact_angle");
 }
 
 }  // namespace
@@ -135,8 +137,9 @@ std::string expand_param(const std::string& name) {
 
 StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std::string& label) {
   return with_label(label, [&] {
-    jf::check_keys(j, "", {"name", "description", "cost", "type", "scene", "set", "vary", "linked",
-                           "probes", "stop", "time", "repeats", "use_calibrations", "target"});
+    jf::check_keys(j, "",
+                   {"name", "description", "cost", "type", "scene", "set", "vary", "linked",
+                    "probes", "stop", "time", "repeats", "use_calibrations", "target"});
     StudySpec s;
     s.source = j;
     if (!j.contains("name")) throw core::SceneError("/name", "required: the study's name");
@@ -179,9 +182,9 @@ StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std
         s.vary.push_back(parse_axis(v[k], "/vary/" + std::to_string(k)));
         for (std::size_t m = 0; m + 1 < s.vary.size(); ++m)
           if (s.vary[m].param == s.vary.back().param)
-            throw core::SceneError("/vary/" + std::to_string(k) + "/param",
-                                   "'" + s.vary.back().param + "' is already varied by /vary/" +
-                                       std::to_string(m));
+            throw core::SceneError(
+                "/vary/" + std::to_string(k) + "/param",
+                "'" + s.vary.back().param + "' is already varied by /vary/" + std::to_string(m));
       }
     }
     if (j.contains("linked")) {
@@ -216,15 +219,16 @@ StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std
         const std::string p = "/use_calibrations/" + std::to_string(k);
         const std::string name = jf::string_at(u[k], p);
         if (name != "alpha1" && name != "alpha2" && name != "gamma")
-          throw core::SceneError(p, "unknown calibrated value '" + name +
-                                        "'; allowed alpha1, alpha2, gamma");
+          throw core::SceneError(
+              p, "unknown calibrated value '" + name + "'; allowed alpha1, alpha2, gamma");
         s.use_calibrations.push_back(name);
       }
     }
     if (j.contains("target")) {
       const double t = jf::number_at(j["target"], "/target");
       if (s.type == StudyType::sweep)
-        throw core::SceneError("/target", "only a surface_tension or contact_angle study has a target");
+        throw core::SceneError("/target",
+                               "only a surface_tension or contact_angle study has a target");
       if (s.type == StudyType::surface_tension && !(t > 0 && t < 10))
         throw core::SceneError("/target", "allowed (0, 10) N/m (the target surface tension)");
       if (s.type == StudyType::contact_angle && !(t > 0 && t < 180))

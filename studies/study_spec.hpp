@@ -23,9 +23,9 @@ enum class StudyType { sweep, surface_tension, contact_angle };
 const char* to_string(StudyType t);
 
 struct VaryAxis {
-  std::string param;                  // dotted scene path, after short names
+  std::string param;                   // dotted scene path, after short names
   std::vector<nlohmann::json> values;  // numbers or strings
-  std::string times;                  // "": values as given; else multiplied by that parameter
+  std::string times;                   // "": values as given; else multiplied by that parameter
 };
 
 struct LinkedParam {
@@ -36,10 +36,10 @@ struct LinkedParam {
 struct StudySpec {
   std::string name, description, cost;
   StudyType type = StudyType::sweep;
-  std::string scene_path;  // resolved against the spec's folder
-  nlohmann::json scene_json;  // the scene file as read
+  std::string scene_path;                         // resolved against the spec's folder
+  nlohmann::json scene_json;                      // the scene file as read
   nlohmann::json set = nlohmann::json::object();  // dotted path -> value
-  nlohmann::json probes, stop, time;               // merged into the scene (null: absent)
+  nlohmann::json probes, stop, time;              // merged into the scene (null: absent)
   std::vector<VaryAxis> vary;
   std::vector<LinkedParam> linked;
   std::vector<std::string> use_calibrations;  // alpha1, alpha2, gamma

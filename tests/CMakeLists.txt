@@ -19,3 +19,7 @@ add_test(NAME "CLI: dca bench refuses an unknown precision"
          COMMAND dca bench --precision half -q)
 set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
   PASS_REGULAR_EXPRESSION "--precision: allowed double, float")
+
+# The study tests start dca itself (a killed study, two processes on one store).
+add_dependencies(dca_tests dca)
+target_compile_definitions(dca_tests PRIVATE DCA_EXE="$<TARGET_FILE:dca>")

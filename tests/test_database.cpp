@@ -4,33 +4,15 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 
 #include "db/sqlite_db.hpp"
+#include "tests/temp_path.hpp"
 
 using dca::db::Database;
 using dca::db::DbError;
 
-namespace {
-
-// A fresh path in the temp folder, removed (with its -wal/-shm files) at scope end.
-struct TempPath {
-  std::filesystem::path path;
-  TempPath() {
-    std::random_device rd;
-    path = std::filesystem::temp_directory_path() /
-           ("dca_test_db_" + std::to_string(rd()) + ".sqlite");
-  }
-  ~TempPath() {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-      std::filesystem::remove(path.string() + suffix, ec);
-  }
-  std::string str() const { return path.string(); }
-};
-
-}  // namespace
+using dca::test::TempPath;
 
 TEST_CASE("Database: opens a new file in WAL mode", "[db]") {
   TempPath t;

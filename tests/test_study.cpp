@@ -1,0 +1,377 @@
+// Study specs, planning and running against the store (studies/): products,
+// ranges and links expand as written; the run hash ignores key order, number
+// formatting and non-physical fields and follows every physical one; stored
+// runs are reused; calibrations are stored and read back; a study killed with
+// SIGKILL resumes and stores each run once; two processes share one store.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "db/store.hpp"
+#include "studies/planner.hpp"
+#include "studies/sha256.hpp"
+#include "studies/study_runner.hpp"
+#include "studies/study_spec.hpp"
+#include "tests/temp_path.hpp"
+
+using nlohmann::json;
+using namespace dca::studies;
+using dca::test::TempPath;
+
+namespace {
+
+const std::string kDroplet = std::string(DCA_SOURCE_DIR) + "/scenes/free_droplet_quick.json";
+
+// A small, short free droplet: a spec around it runs in a fraction of a second.
+json small_spec(const std::string& name, double t_max = 0.002, int cells = 12) {
+  return {{"name", name},
+          {"scene", kDroplet},
+          {"set",
+           {{"time.t_max", t_max},
+            {"geometry.blocks", json::array({{{"phase", "liquid"}, {"cells", {cells, cells}}}})}}}};
+}
+
+Plan plan_of(const json& spec, dca::db::Store* store = nullptr) {
+  return plan_study(parse_study_spec(spec, "", "test spec"), store);
+}
+
+double at(const Plan& p, std::size_t k, const std::string& dotted) {
+  json j = dca::core::scene_to_json(p.runs[k].scene);
+  for (std::size_t s = 0, e; s <= dotted.size(); s = e + 1) {
+    e = dotted.find('.', s);
+    if (e == std::string::npos) e = dotted.size();
+    j = j.at(dotted.substr(s, e - s));
+  }
+  return j.get<double>();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+std::int64_t scalar(dca::db::Store& s, const std::string& sql) {
+  dca::db::Statement st(s.database(), sql);
+  return st.step() ? st.column_int(0) : -1;
+}
+
+std::string integrity(dca::db::Store& s) {
+  dca::db::Statement st(s.database(), "PRAGMA integrity_check;");
+  return st.step() ? st.column_text(0) : "";
+}
+
+}  // namespace
+
+TEST_CASE("SHA-256: the FIPS 180-4 test vectors", "[study]") {
+  CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  // Two blocks of padding (56 bytes of message).
+  CHECK(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+TEST_CASE("Planner: a product of lists and ranges, the last axis fastest", "[study]") {
+  json spec = small_spec("product");
+  spec["vary"] = {{{"param", "alpha1"},
+                   {"range", {{"from", 1e-4}, {"to", 1e-2}, {"count", 3}, {"spacing", "log"}}}},
+                  {{"param", "material.sound_speed"}, {"values", {3, 4}}}};
+  const Plan p = plan_of(spec);
+  REQUIRE(p.runs.size() == 6);
+  const double a1[] = {1e-4, 1e-4, 1e-3, 1e-3, 1e-2, 1e-2};
+  for (std::size_t k = 0; k < 6; ++k) {
+    CHECK(at(p, k, "forces.pair_force.alpha1") == Approx(a1[k]).epsilon(1e-14));
+    CHECK(at(p, k, "material.sound_speed") == (k % 2 ? 4 : 3));
+    CHECK(p.runs[k].point["material.sound_speed"] == (k % 2 ? 4 : 3));
+  }
+  std::set<std::string> hashes;
+  for (const auto& r : p.runs) hashes.insert(r.hash);
+  CHECK(hashes.size() == 6);
+  // A linear range ends exactly on its end points; values may follow a range.
+  spec["vary"] = {{{"param", "alpha1"},
+                   {"range", {{"from", 1e-4}, {"to", 3e-4}, {"count", 3}}},
+                   {"values", {5e-4}}}};
+  const Plan q = plan_of(spec);
+  REQUIRE(q.runs.size() == 4);
+  CHECK(at(q, 1, "forces.pair_force.alpha1") == Approx(2e-4).epsilon(1e-14));
+  CHECK(at(q, 2, "forces.pair_force.alpha1") == 3e-4);
+  CHECK(at(q, 3, "forces.pair_force.alpha1") == 5e-4);
+}
+
+TEST_CASE("Planner: linked parameters and multiples follow the resolved values", "[study]") {
+  json spec = small_spec("linked");
+  spec["vary"] = {{{"param", "eta"}, {"values", {0.013, 0.04, 0.185}}},
+                  {{"param", "alpha2"}, {"values", {0.5, 0.9}}, {"times", "alpha1"}}};
+  spec["linked"] = {{{"param", "eta_star"}, {"from", "eta"}, {"factor", 0.075}}};
+  spec["set"]["alpha1"] = 4e-4;
+  const Plan p = plan_of(spec);
+  REQUIRE(p.runs.size() == 6);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double eta = at(p, k, "material.eta");
+    CHECK(at(p, k, "forces.interfacial_viscosity.eta_star") == Approx(0.075 * eta).epsilon(1e-14));
+    CHECK(at(p, k, "forces.pair_force.alpha2") ==
+          Approx((k % 2 ? 0.9 : 0.5) * 4e-4).epsilon(1e-14));
+  }
+  CHECK(at(p, 4, "material.eta") == 0.185);
+}
+
+TEST_CASE("Planner: the hash ignores key order, number format and non-physical fields", "[study]") {
+  const std::string a = R"({"name": "a", "dimension": 2,
+    "material": {"rho0": 997, "sound_speed": 3.0, "eta": 0.04},
+    "resolution": {"L0": 2.5e-5, "h_over_L0": 3},
+    "forces": {"pressure": {}, "pair_force": {"alpha1": 5.42e-4}},
+    "geometry": {"blocks": [{"phase": "liquid", "cells": [10, 10]}]},
+    "time": {"t_max": 0.001}})";
+  const std::string b = R"({"time": {"t_max": 1e-3}, "threads": 1,
+    "geometry": {"blocks": [{"cells": [10, 10], "phase": "liquid"}]},
+    "forces": {"pair_force": {"alpha1": 0.000542}, "pressure": {}},
+    "resolution": {"h_over_L0": 3.0, "L0": 0.000025}, "name": "renamed",
+    "description": "the same physics", "output": {"vtk": {"every": 0.01}},
+    "material": {"eta": 4e-2, "sound_speed": 3, "rho0": 997.0}, "dimension": 2})";
+  const auto sa = dca::core::parse_scene(json::parse(a));
+  const auto sb = dca::core::parse_scene(json::parse(b));
+  CHECK(run_hash(sa) == run_hash(sb));
+  // Any physical change moves it.
+  for (const char* o :
+       {"material.sound_speed=3.0000001", "time.t_max=0.002", "forces.pair_force.alpha1=5.43e-4",
+        "numerics.pair_precision=\"float\"", "geometry.jitter=0.01"}) {
+    json j = json::parse(a);
+    dca::core::apply_override(j, o);
+    CHECK(run_hash(dca::core::parse_scene(j)) != run_hash(sa));
+  }
+  CHECK(run_hash(sa).size() == 64);
+}
+
+TEST_CASE("Study spec: bad input names the JSON path and the allowed values", "[study]") {
+  auto err = [](json spec) {
+    try {
+      plan_of(spec);
+    } catch (const SpecError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  json s = small_spec("bad");
+  s["vary"] = {{{"parm", "alpha1"}, {"values", {1e-4}}}};
+  CHECK_THAT(err(s), Catch::Contains("/vary/0/parm") && Catch::Contains("did you mean 'param'"));
+  s["vary"] = {{{"param", "alpha1"},
+                {"range", {{"from", 0}, {"to", 1e-3}, {"count", 3}, {"spacing", "log"}}}}};
+  CHECK_THAT(err(s), Catch::Contains("/vary/0/range") && Catch::Contains("from > 0"));
+  s["vary"] = {{{"param", "alpha1"}, {"range", {{"from", 1e-4}, {"to", 1e-3}, {"count", 2.5}}}}};
+  CHECK_THAT(err(s), Catch::Contains("/vary/0/range/count"));
+  s["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 1e-4}}}};
+  CHECK_THAT(err(s), Catch::Contains("runs 1 and 2 are the same scene"));
+  s["vary"] = {{{"param", "material.sound_speed"}, {"values", {3, -1}}}};
+  CHECK_THAT(err(s), Catch::Contains("run 2") && Catch::Contains("/material/sound_speed"));
+  s["vary"] = json::array();
+  s["repeats"] = 3;
+  CHECK_THAT(err(s), Catch::Contains("/repeats") && Catch::Contains("geometry.jitter"));
+  s.erase("repeats");
+  s["use_calibrations"] = {"alpha1"};
+  CHECK_THAT(err(s), Catch::Contains("/use_calibrations") && Catch::Contains("store"));
+  s.erase("use_calibrations");
+  s["type"] = "surface_tension";
+  CHECK_THAT(err(s), Catch::Contains("/vary") && Catch::Contains("forces.pair_force.alpha1"));
+  s["type"] = "sweeps";
+  CHECK_THAT(err(s), Catch::Contains("/type") && Catch::Contains("allowed sweep"));
+  s.erase("type");
+  s["scene"] = "/nonexistent/scene.json";
+  CHECK_THAT(err(s), Catch::Contains("/scene") && Catch::Contains("cannot open"));
+  CHECK_THROWS_WITH(load_study_spec("/nonexistent/spec.json"), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("Study: repeats differ only through the jitter seed", "[study]") {
+  json spec = small_spec("repeats");
+  spec["set"]["geometry.jitter"] = 0.05;
+  spec["repeats"] = 3;
+  const Plan p = plan_of(spec);
+  REQUIRE(p.runs.size() == 3);
+  CHECK(p.runs[0].hash != p.runs[1].hash);
+  CHECK(p.runs[2].point["repeat"] == 2);
+  dca::core::Simulation<2> s0(p.runs[0].scene), s0b(p.runs[0].scene), s1(p.runs[1].scene);
+  CHECK(s0.particles().x[5] == s0b.particles().x[5]);
+  CHECK(s0.particles().x[5] != s1.particles().x[5]);
+  // Every liquid particle is within 0.05 L0 of its lattice site (block origin 0;
+  // the engine sorts particles, so compare with the nearest site), and moved.
+  const double L0 = p.runs[0].scene.resolution.L0;
+  double largest = 0;
+  for (const auto& x : s1.particles().x)
+    for (int d = 0; d < 2; ++d) {
+      const double r = x[d] / L0 - 0.5;
+      const double off = std::abs(r - std::round(r));
+      CHECK(off <= 0.05 + 1e-9);
+      largest = std::max(largest, off);
+    }
+  CHECK(largest > 0.04);
+}
+
+TEST_CASE("Study: stored runs are reused, and a run that throws is failed and not stored",
+          "[study]") {
+  TempPath t;
+  dca::db::Store store(t.str());
+  json spec = small_spec("reuse");
+  spec["vary"] = {{{"param", "alpha1"}, {"values", {2e-4, 4e-4}}}};
+  RunOptions opt;
+  opt.jobs = 2;
+  opt.threads = 1;
+  const auto r1 = run_study(plan_of(spec, &store), store, opt);
+  CHECK(r1.planned == 2);
+  CHECK(r1.ran == 2);
+  CHECK(r1.reused == 0);
+  CHECK(store.run_count() == 2);
+  CHECK(scalar(store, "SELECT count(*) FROM samples") > 0);
+  spec["vary"][0]["values"] = {2e-4, 4e-4, 5e-4};
+  const auto r2 = run_study(plan_of(spec, &store), store, opt);
+  CHECK(r2.reused == 2);
+  CHECK(r2.ran == 1);
+  CHECK(r2.outcomes[0].result.summary.at("gamma") == r1.outcomes[0].result.summary.at("gamma"));
+  // Two study rows (the spec changed), three runs, five links.
+  CHECK(store.studies().size() == 2);
+  CHECK(store.run_count() == 3);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 5);
+
+  json bad = small_spec("throws");
+  bad["set"]["time.dt"] = 1e-3;  // above the CFL limit: the engine refuses it
+  bad["vary"] = {{{"param", "alpha1"}, {"values", {2e-4}}}};
+  const auto r3 = run_study(plan_of(bad, &store), store, opt);
+  CHECK(r3.failed == 1);
+  CHECK(r3.outcomes[0].run_id == 0);
+  CHECK_THAT(r3.outcomes[0].error, Catch::Contains("/time/dt"));
+  CHECK(store.run_count() == 3);
+}
+
+TEST_CASE("Study: calibrations are stored with their runs and read by later studies", "[study]") {
+  TempPath t;
+  dca::db::Store store(t.str());
+  json st = small_spec("st", 0.004);
+  st["type"] = "surface_tension";
+  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
+  st["target"] = 0.05;
+  const auto rep = run_study(plan_of(st, &store), store);
+  INFO(rep.calibration_error);
+  REQUIRE(rep.calibration_id > 0);
+  const auto cal = store.latest_calibration("surface_tension");
+  REQUIRE(cal);
+  CHECK(cal->run_ids.size() == 3);
+  const json r = json::parse(cal->result_json);
+  REQUIRE(r["alpha1_for_target"].is_number());
+  CHECK(r["points"].size() == 3);
+
+  json sweep = small_spec("uses");
+  sweep["use_calibrations"] = {"alpha1"};
+  const Plan p = plan_of(sweep, &store);
+  const double want = r["alpha1_for_target_interp"].is_number()
+                          ? r["alpha1_for_target_interp"].get<double>()
+                          : r["alpha1_for_target"].get<double>();
+  CHECK(at(p, 0, "forces.pair_force.alpha1") == want);
+  CHECK(p.calibrations["alpha1"]["calibration_id"] == cal->id);
+  // gamma is for a tube probe's Ca; a droplet scene has none.
+  sweep["use_calibrations"] = {"gamma"};
+  CHECK_THROWS_WITH(plan_of(sweep, &store), Catch::Contains("tube probe"));
+}
+
+TEST_CASE("Parallelism: whole runs per core while runs remain, threads for the last", "[study]") {
+  auto p = choose_parallelism(10, 2, 0, 0);
+  CHECK(p.jobs == 2);
+  CHECK(p.threads == 1);
+  p = choose_parallelism(1, 2, 0, 0);
+  CHECK(p.jobs == 1);
+  CHECK(p.threads == 2);
+  p = choose_parallelism(10, 8, 0, 2);
+  CHECK(p.jobs == 4);
+  p = choose_parallelism(10, 2, 1, 0);
+  CHECK(p.jobs == 1);
+  CHECK(p.threads == 2);
+  CHECK(choose_parallelism(0, 2, 0, 0).how.find("nothing to run") != std::string::npos);
+}
+
+TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and resumes",
+          "[study][crash]") {
+  TempPath db, spec_file(".json");
+  json spec = small_spec("crash", 0.03, 20);
+  spec["vary"] = {{{"param", "alpha1"}, {"range", {{"from", 2e-4}, {"to", 5e-4}, {"count", 6}}}}};
+  write_file(spec_file.str(), spec.dump());
+  const pid_t pid = spawn(
+      {DCA_EXE, "study", spec_file.str(), "--db", db.str(), "--jobs", "1", "--threads", "1", "-q"});
+  REQUIRE(pid > 0);
+  // Kill it once two runs are stored, while the third is in flight.
+  std::int64_t stored = 0;
+  for (int k = 0; k < 600 && stored < 2; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (std::filesystem::exists(db.str())) {
+      try {
+        dca::db::Store s(db.str());
+        stored = s.run_count();
+      } catch (const dca::db::DbError&) {
+      }
+    }
+  }
+  kill(pid, SIGKILL);
+  CHECK(wait_exit(pid) == -SIGKILL);
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  const std::int64_t before = store.run_count();
+  INFO("runs stored when killed: " << before);
+  REQUIRE(before >= 2);
+  REQUIRE(before < 6);  // killed mid-way, not after the end
+  // Every stored run is whole: its samples are all there, numbered from 0.
+  for (const auto& r : store.runs()) {
+    const auto n =
+        scalar(store, "SELECT count(*) FROM samples WHERE run_id = " + std::to_string(r.id));
+    CHECK(n > 0);
+    CHECK(scalar(store, "SELECT max(seq) FROM samples WHERE run_id = " + std::to_string(r.id)) ==
+          n - 1);
+  }
+  const auto rep = run_study(plan_of(spec, &store), store);
+  CHECK(rep.reused == static_cast<std::size_t>(before));
+  CHECK(rep.ran == 6 - static_cast<std::size_t>(before));
+  CHECK(store.run_count() == 6);
+  CHECK(scalar(store, "SELECT count(DISTINCT hash) FROM runs") == 6);
+  const Plan p = plan_of(spec, &store);
+  for (const auto& r : p.runs) CHECK(store.find_run(r.hash));
+}
+
+TEST_CASE("Study: two processes on one store do not corrupt it", "[study][crash]") {
+  TempPath db, spec_file(".json");
+  json spec = small_spec("shared", 0.01, 16);
+  spec["vary"] = {{{"param", "alpha1"}, {"range", {{"from", 2e-4}, {"to", 5e-4}, {"count", 4}}}}};
+  write_file(spec_file.str(), spec.dump());
+  const std::vector<std::string> args{DCA_EXE,  "study", spec_file.str(), "--db", db.str(),
+                                      "--jobs", "1",     "--threads",     "1",    "-q",
+                                      "--json"};
+  const pid_t a = spawn(args), b = spawn(args);
+  CHECK(wait_exit(a) == 0);
+  CHECK(wait_exit(b) == 0);
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  CHECK(store.run_count() == 4);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 4);
+  CHECK(store.studies().size() == 1);
+}
