@@ -1,14 +1,12 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, then the quick calibrations: alpha1 -> gamma on the
-# 30 x 30 free droplet, then alpha2 -> theta_s on the quick sessile droplet with the
-# alpha1 found for gamma = 0.28 N/m. Results: out/surface_tension_quick.json,
-# out/contact_angle_quick.json.
+# The main job: set-up, build, then the quick study (studies/presets/quick.json):
+# the quick surface-tension calibration (alpha1 -> gamma, 30 x 30 free droplet),
+# the quick contact-angle calibration with that alpha1, and a short eta* x speed
+# sweep in the capillary tube with the calibrated alpha1, alpha2 and gamma, all
+# into one SQLite store, out/quick.db. A rerun reuses the stored runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh
 mkdir -p out
-./build/cli/dca calibrate surface-tension --quick --target-gamma 0.28 \
-  --out out/surface_tension_quick.json
-./build/cli/dca calibrate contact-angle --quick --target-theta 65 \
-  --alpha1-from out/surface_tension_quick.json --out out/contact_angle_quick.json
+./build/cli/dca study studies/presets/quick.json --db out/quick.db

@@ -23,3 +23,30 @@ set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
 # The study tests start dca itself (a killed study, two processes on one store).
 add_dependencies(dca_tests dca)
 target_compile_definitions(dca_tests PRIVATE DCA_EXE="$<TARGET_FILE:dca>")
+
+# dca study and dca export: bad input is named, with the allowed values.
+add_test(NAME "CLI: dca study names an unknown spec key with its JSON path"
+         COMMAND dca study ${PROJECT_SOURCE_DIR}/tests/data/bad_study.json --plan -q
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_study.db)
+set_tests_properties("CLI: dca study names an unknown spec key with its JSON path" PROPERTIES
+  PASS_REGULAR_EXPRESSION "/vary/0/parm: unknown key 'parm' \\(did you mean 'param'\\?\\)")
+add_test(NAME "CLI: dca export refuses a store that does not exist"
+         COMMAND dca export --db ${CMAKE_CURRENT_BINARY_DIR}/no_such_store.db)
+set_tests_properties("CLI: dca export refuses a store that does not exist" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--db: '.*no_such_store.db' does not exist")
+add_test(NAME "CLI: dca study --json reports planned, reused, ran, failed and wall_s"
+         COMMAND dca study ${PROJECT_SOURCE_DIR}/tests/data/tiny_study.json --json -q
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db)
+set_tests_properties("CLI: dca study --json reports planned, reused, ran, failed and wall_s"
+  PROPERTIES PASS_REGULAR_EXPRESSION "\"failed\": 0.*\"planned\": 2.*\"ran\": [02].*\"reused\": [02].*\"wall_s\"")
+add_test(NAME "CLI: dca export writes the samples of a study as CSV"
+         COMMAND dca export --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --table samples
+                 --format csv --study tiny)
+set_tests_properties("CLI: dca export writes the samples of a study as CSV" PROPERTIES
+  PASS_REGULAR_EXPRESSION "^run_id,seq,t,step,theta_left,theta_right,theta_mean,contact_left,contact_right,v_t,ca,gamma,radius,pressure_bulk,data_json\n[12],0,"
+  DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
+add_test(NAME "CLI: dca export refuses an unknown table and lists the allowed ones"
+         COMMAND dca export --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --table users)
+set_tests_properties("CLI: dca export refuses an unknown table and lists the allowed ones"
+  PROPERTIES PASS_REGULAR_EXPRESSION "allowed studies, runs, study_runs, samples, calibrations, fits"
+  DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")

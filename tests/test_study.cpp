@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -374,4 +375,52 @@ TEST_CASE("Study: two processes on one store do not corrupt it", "[study][crash]
   CHECK(store.run_count() == 4);
   CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 4);
   CHECK(store.studies().size() == 1);
+}
+
+TEST_CASE("Presets: every preset parses and plans the runs its file describes", "[study]") {
+  TempPath t;
+  dca::db::Store store(t.str());
+  // Calibrations as the quick suite's first steps store them (alpha1 inside the
+  // calibrated points, so gamma interpolates).
+  dca::db::ResultRecord st;
+  st.kind = "surface_tension";
+  st.result_json = json({{"target_gamma", 0.28},
+                         {"alpha1_for_target", 5.3e-4},
+                         {"alpha1_for_target_interp", 5.3e-4},
+                         {"points",
+                          {{{"alpha1", 4.6e-4}, {"gamma", 0.257}},
+                           {{"alpha1", 5.5e-4}, {"gamma", 0.285}}}}})
+                       .dump();
+  store.store_calibration(st);
+  dca::db::ResultRecord ca;
+  ca.kind = "contact_angle";
+  ca.result_json = json({{"target_theta", 65}, {"alpha2_for_target", 2.7e-4}}).dump();
+  store.store_calibration(ca);
+  const std::string dir = std::string(DCA_SOURCE_DIR) + "/studies/presets/";
+  const std::vector<std::pair<std::string, std::size_t>> want{
+      {"surface_tension", 7}, {"surface_tension_quick", 7}, {"contact_angle", 6},
+      {"contact_angle_quick", 6}, {"fig6", 60},           {"fig6_quick", 12},
+      {"fig8_12", 72},        {"fig8_12_quick", 12},      {"fig13", 48},
+      {"fig13_quick", 3},     {"quasi_static", 2},        {"quasi_static_quick", 2},
+      {"quick_sweep", 4}};
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") ++files;
+  CHECK(files == want.size() + 1);  // + quick.json, the suite
+  for (const auto& [name, runs] : want) {
+    INFO(name);
+    const StudySpec spec = load_study_spec(dir + name + ".json");
+    CHECK(spec.name == name);
+    CHECK_FALSE(spec.cost.empty());
+    CHECK_FALSE(spec.description.empty());
+    CHECK(plan_study(spec, &store).runs.size() == runs);
+  }
+  const Plan fig6 = plan_study(load_study_spec(dir + "fig6.json"), &store);
+  CHECK(at(fig6, 0, "substrate.speed") == Approx(2e-6).epsilon(1e-12));
+  CHECK(at(fig6, 22, "substrate.speed") == 0.02);
+  CHECK(at(fig6, 28, "substrate.speed") == 0.15);
+  const Plan fig13 = plan_study(load_study_spec(dir + "fig13.json"), &store);
+  for (std::size_t k = 0; k < fig13.runs.size(); ++k)
+    CHECK(at(fig13, k, "forces.interfacial_viscosity.eta_star") ==
+          Approx(0.075 * at(fig13, k, "material.eta")).epsilon(1e-14));
 }
