@@ -207,9 +207,18 @@ int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha
     } else {
       // The store's surface-tension calibration, when it has one with a target.
       db::Store store(db_path);
-      if (const auto cal = store.latest_calibration("surface_tension")) {
-        const json r = json::parse(cal->result_json);
-        if (r.contains("target_gamma")) spec["use_calibrations"] = {"alpha1"};
+      const auto cal = store.latest_calibration("surface_tension");
+      const json r = cal ? json::parse(cal->result_json, nullptr, false) : json();
+      if (r.is_object() && r.contains("target_gamma")) {
+        spec["use_calibrations"] = {"alpha1"};
+        if (!c.quiet)
+          std::fprintf(stderr, "dca: alpha1 from the store's surface-tension calibration %lld\n",
+                       static_cast<long long>(cal->id));
+      } else if (!c.quiet) {
+        std::fprintf(stderr,
+                     "dca: the store holds no surface-tension calibration with a target; alpha1 "
+                     "= %g J from the scene\n",
+                     scene.forces.pair_force->strengths.alpha1);
       }
     }
     spec["set"] = set;

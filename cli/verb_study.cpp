@@ -13,6 +13,7 @@
 
 #include "cli/verbs.hpp"
 #include "core/scene_io/scene_json.hpp"
+#include "core/version.hpp"
 #include "db/store.hpp"
 #include "studies/planner.hpp"
 #include "studies/study_runner.hpp"
@@ -193,6 +194,7 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
             {"threads_per_run", rep.parallel.threads},
             {"parallel", rep.parallel.how},
             {"unstable", unstable},
+            {"reused_other_build", rep.reused_other_build},
             {"calibrations", plan.calibrations},
             {"runs", runs}};
   if (!rep.calibration.is_null()) {
@@ -205,6 +207,11 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
   std::printf("study %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s (database %s)\n",
               spec.name.c_str(), rep.planned, rep.reused, rep.ran, rep.failed, rep.wall_s,
               db_path.c_str());
+  if (rep.reused_other_build)
+    std::printf(
+        "%zu reused run(s) were made by another build of dca (runs.git_hash); the run "
+        "identity holds the engine version %s, not the commit\n",
+        rep.reused_other_build, core::version());
   if (unstable)
     std::printf(
         "%zu stored run(s) ended unstable (a rerun reuses them: the engine is "
@@ -319,7 +326,7 @@ int cmd_export(const std::string& db_path, const std::string& table, const std::
     throw std::invalid_argument("--db: '" + db_path + "' does not exist");
   if (format != "csv" && format != "json")
     throw std::invalid_argument("--format: '" + format + "' is not a format; allowed csv, json");
-  db::Store store(db_path);
+  db::Store store = db::Store::read_only(db_path);
   std::optional<std::int64_t> study_id;
   if (!study.empty()) {
     const auto s = store.study(study);

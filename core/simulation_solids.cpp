@@ -13,7 +13,9 @@ namespace {
 // A number in [-1, 1) from (seed, particle, axis): splitmix64 (Steele, Lea &
 // Flood 2014), so the perturbation does not depend on thread count or order.
 double jitter_unit(int seed, std::size_t particle, int axis) {
-  std::uint64_t z = (static_cast<std::uint64_t>(seed) << 40) ^ (particle * 4 + axis);
+  // Multiplying by an odd constant keeps every seed's pattern distinct.
+  std::uint64_t z =
+      static_cast<std::uint64_t>(seed) * 0xd1b54a32d192ed03ULL ^ (particle * 4 + axis);
   z += 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;

@@ -6,9 +6,9 @@
 
 namespace dca::db {
 
-Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-      SQLITE_OK) {
+Database::Database(const std::string& path, int busy_timeout_ms, bool read_only) : path_(path) {
+  const int flags = read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -18,7 +18,15 @@ Database::Database(const std::string& path, int busy_timeout_ms) : path_(path) {
   try {
     // Reading the schema is the first access that fails on a non-SQLite file.
     exec("PRAGMA schema_version;");
-    exec("PRAGMA journal_mode=WAL;");
+    if (read_only) return;
+    // Some file systems (network mounts) cannot hold a WAL; the store's
+    // guarantees for concurrent processes need one, so say so instead.
+    {
+      Statement st(*this, "PRAGMA journal_mode=WAL;");
+      if (!st.step() || st.column_text(0) != "wal")
+        throw DbError("database '" + path + "': cannot use WAL journal mode here (got '" +
+                      st.column_text(0) + "'); put the store on a local file system");
+    }
     // NORMAL in WAL mode: a committed run survives a killed process (only a
     // power loss can drop the last transactions), at a fraction of FULL's fsyncs.
     exec("PRAGMA synchronous=NORMAL;");

@@ -58,7 +58,9 @@ class Database {
   // Opens or creates `path` in WAL mode with foreign keys on and a busy timeout
   // (another process holding the write lock is waited for, not an error);
   // throws DbError when it is not an SQLite database.
-  explicit Database(const std::string& path, int busy_timeout_ms = 60000);
+  // read_only: opens an existing file without writing to it (no journal-mode
+  // change, no creation).
+  explicit Database(const std::string& path, int busy_timeout_ms = 60000, bool read_only = false);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;

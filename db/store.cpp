@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <ctime>
 #include <set>
 
@@ -208,6 +210,20 @@ Store::Store(const std::string& path) : db_(path) {
   migrate(db_);
 }
 
+Store::Store(const std::string& path, ReadOnlyTag) : db_(path, 60000, true) {
+  const int v = db_.user_version();
+  if (v != kSchemaVersion)
+    throw DbError("database '" + path + "' has schema version " + std::to_string(v) + ", not " +
+                  std::to_string(kSchemaVersion) +
+                  (v < kSchemaVersion ? ": open it once with dca study or dca calibrate --db to "
+                                        "migrate it (or it is not a dca store)"
+                                      : ": it was written by a later dca"));
+}
+
+Store Store::read_only(const std::string& path) {
+  return Store(path, ReadOnlyTag{});
+}
+
 std::int64_t Store::ensure_study(const std::string& name, const std::string& type,
                                  const std::string& spec_json, const std::string& spec_hash) {
   Transaction tx(db_);
@@ -303,6 +319,10 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
         db_, "INSERT OR IGNORE INTO study_runs (study_id, run_id, point_json) VALUES (?, ?, ?)");
     link.bind(1, *study_id).bind(2, id).bind(3, point_json).run();
   }
+  // Fault injection for the crash test: DCA_FAULT_KILL_BEFORE_COMMIT=N kills
+  // the process with everything of its N-th run written but not committed.
+  if (const char* n = std::getenv("DCA_FAULT_KILL_BEFORE_COMMIT"))
+    if (++commits_ == std::atoi(n)) std::raise(SIGKILL);
   tx.commit();
   return id;
 }

@@ -72,6 +72,9 @@ class Store {
   // DbError for a file that is not SQLite, or whose schema is newer than this
   // dca (written by a later version: refusing keeps its data intact).
   explicit Store(const std::string& path);
+  // Opens an existing store for reading only (dca export): no migration, no
+  // write lock; a schema other than kSchemaVersion is a DbError saying what to do.
+  static Store read_only(const std::string& path);
 
   // Applies the migrations from the file's version up to `target` (tests build
   // older schemas with it). All pending migrations run in one transaction.
@@ -112,7 +115,10 @@ class Store {
                             const ResultRecord& r);
   std::optional<ResultRecord> read_result(const char* table, const char* link_table,
                                           const char* link_col, Statement& st);
+  struct ReadOnlyTag {};
+  Store(const std::string& path, ReadOnlyTag);
   Database db_;
+  int commits_ = 0;  // runs this Store wrote (for fault injection)
 };
 
 // UTC now as "2026-12-13T20:47:41Z".

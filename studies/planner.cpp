@@ -55,6 +55,13 @@ json canonical_scene(const core::Scene& s) {
   return j;
 }
 
+json model_of(const core::Scene& s) {
+  const json j = canonical_scene(s);
+  json m = {{"resolution", j["resolution"]}, {"kernel", j["kernel"]}};
+  if (j["forces"].contains("pair_force")) m["pair_law"] = j["forces"]["pair_force"]["law"];
+  return m;
+}
+
 std::string run_hash(const core::Scene& s) {
   return sha256_hex(std::string("dca ") + core::version() + "\n" + canonical_scene(s).dump());
 }
@@ -62,7 +69,6 @@ std::string run_hash(const core::Scene& s) {
 Plan plan_study(const StudySpec& spec, db::Store* store) {
   Plan plan;
   plan.spec = spec;
-  plan.spec_hash = sha256_hex(spec.source.dump());
   const std::string label = "study '" + spec.name + "'";
 
   json base = spec.scene_json;
@@ -78,6 +84,7 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
 
   // Calibrated values replace the scene's own; gamma follows alpha1 per point.
   std::optional<json> st_cal;
+  std::vector<std::pair<std::string, json>> models;  // of the calibrations used
   for (const auto& name : spec.use_calibrations) {
     if (!store)
       throw SpecError(label + ": /use_calibrations needs a store (--db FILE) holding calibrations");
@@ -87,7 +94,13 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
     if (!rec)
       throw SpecError(label + ": /use_calibrations: " + where.substr(4) + " is missing: run the " +
                       kind + " study (or dca calibrate --db) first");
-    const json r = json::parse(rec->result_json);
+    const json r = json::parse(rec->result_json, nullptr, false);
+    if (r.is_discarded() || !r.is_object())
+      throw SpecError(label + ": /use_calibrations: calibration " + std::to_string(rec->id) +
+                      " in the store is not valid JSON");
+    if (r.contains("model"))
+      models.emplace_back(std::string(kind) + " calibration " + std::to_string(rec->id),
+                          r["model"]);
     try {
       if (name == "alpha1") {
         const double a1 = alpha1_from_calibration(r, where);
@@ -109,11 +122,13 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
     }
   }
 
-  std::size_t points = 1;
-  for (const auto& ax : spec.vary) points *= ax.values.size();
-  if (points * static_cast<std::size_t>(spec.repeats) > 100000)
-    throw SpecError(label + ": the plan has " + std::to_string(points * spec.repeats) +
-                    " runs; at most 100000");
+  std::size_t points = static_cast<std::size_t>(spec.repeats);
+  for (const auto& ax : spec.vary) {
+    if (points > 100000 / ax.values.size())
+      throw SpecError(label + ": the plan has more than 100000 runs");
+    points *= ax.values.size();
+  }
+  points /= static_cast<std::size_t>(spec.repeats);
   for (std::size_t k = 0; k < points; ++k) {
     const auto d = digits(k, spec.vary);
     for (int rep = 0; rep < spec.repeats; ++rep) {
@@ -170,6 +185,11 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
                         ": /scene: a contact_angle study needs a sessile probe (/probes/sessile)");
       if (spec.type != StudyType::sweep && !run.scene.forces.pair_force)
         throw SpecError(label + ": /scene: a calibration needs a pair_force");
+      for (const auto& [what, model] : models)
+        if (model != model_of(run.scene))
+          throw SpecError(where + ": /use_calibrations: the " + what + " was made with " +
+                          model.dump() + ", this scene has " + model_of(run.scene).dump() +
+                          ": calibrate at this resolution, kernel and pair law");
       run.hash = run_hash(run.scene);
       plan.runs.push_back(std::move(run));
     }
@@ -189,6 +209,11 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
                       std::to_string(r.index + 1) +
                       " are the same scene (a value repeats in /vary)");
   }
+  // The study is this spec with these runs: a changed scene file, engine
+  // version or calibration gives a new study row instead of mixing runs.
+  std::string ids = spec.source.dump();
+  for (const auto& r : plan.runs) ids += "\n" + r.hash;
+  plan.spec_hash = sha256_hex(ids);
   return plan;
 }
 

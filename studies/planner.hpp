@@ -34,6 +34,10 @@ struct Plan {
 nlohmann::json canonical_scene(const core::Scene& s);
 std::string run_hash(const core::Scene& s);
 
+// What a calibration is valid for: resolution, kernel and pair-force law of its
+// scene. A study that uses the calibration must match it.
+nlohmann::json model_of(const core::Scene& s);
+
 // Throws SpecError when a point's scene is invalid (naming the point and the
 // scene path) or a calibration the spec uses is not in the store.
 Plan plan_study(const StudySpec& spec, db::Store* store = nullptr);

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -91,11 +92,7 @@ std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
 // The simulated time a run is expected to reach: a substrate run ends when the
 // substrate has travelled; otherwise t_max (a steady stop comes earlier).
 double expected_end(const core::Scene& s) {
-  double t = s.time.t_max;
-  if (s.substrate && s.substrate->speed > 0)
-    t = std::min(
-        t, s.substrate->settle + s.substrate->ramp + s.substrate->travel / s.substrate->speed);
-  return t;
+  return s.substrate ? std::min(s.time.t_max, s.substrate->end_time()) : s.time.t_max;
 }
 
 void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
@@ -132,6 +129,7 @@ void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
     return;
   }
   rep.calibration["study"] = spec.name;
+  rep.calibration["model"] = model_of(plan.runs.front().scene);
   db::ResultRecord r;
   r.study_id = rep.study_id;
   r.kind = to_string(spec.type);
@@ -215,6 +213,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       o.result = result_from_record(*rec);
       store.link_run(rep.study_id, rec->id, plan.runs[k].point.dump());
       ++rep.reused;
+      if (rec->git_hash != core::git_hash()) ++rep.reused_other_build;
     } else {
       todo.push_back(k);
     }
@@ -258,58 +257,80 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
     report(true);
   }
 
+  // Two locks: `mu` for the report and progress, `store_mu` for the store, so
+  // a store write waiting on another process's lock does not stall the others.
+  std::mutex store_mu;
   std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
   auto worker = [&] {
     for (;;) {
       const std::size_t slot = next.fetch_add(1);
-      if (slot >= todo.size()) return;
+      if (slot >= todo.size() || stop) return;
       const std::size_t k = todo[slot];
       const PlannedRun& pr = plan.runs[k];
-      core::Scene scene = pr.scene;
-      scene.threads = static_cast<unsigned>(rep.parallel.threads);
-      const double t_end = std::max(expected_end(scene), 1e-300);
-      {
-        std::lock_guard<std::mutex> lk(mu);
-        running[k] = 0;
-        report(false);
-      }
-      const std::string started = db::utc_now();
-      RunOutcome o;
       try {
-        core::Simulation<2> sim(scene);
-        o.result = sim.run([&](const core::Progress& p) {
+        core::Scene scene = pr.scene;
+        scene.threads = static_cast<unsigned>(rep.parallel.threads);
+        const double t_end = std::max(expected_end(scene), 1e-300);
+        {
           std::lock_guard<std::mutex> lk(mu);
-          running[k] = p.t / t_end;
+          running[k] = 0;
           report(false);
-        });
-        // The report shows what a reused run would show: the stored summary.
-        o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
-        if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
-        const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
-        o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
-        if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
+        }
+        const std::string started = db::utc_now();
+        RunOutcome o;
+        try {
+          core::Simulation<2> sim(scene);
+          o.result = sim.run([&](const core::Progress& p) {
+            std::lock_guard<std::mutex> lk(mu);
+            running[k] = p.t / t_end;
+            report(false);
+          });
+          // The report shows what a reused run would show: the stored summary.
+          o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
+          if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
+          const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
+          const auto samples = samples_of(o.result);
+          o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
+          if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
+          std::lock_guard<std::mutex> lk(store_mu);
+          o.run_id = store.store_run(rec, samples, rep.study_id, pr.point.dump());
+          o.result.samples.clear();  // stored; the report keeps the summary
+        } catch (const db::DbError&) {
+          throw;  // the store failed: stop the study, whatever the run did
+        } catch (const std::exception& e) {
+          o.status = RunStatus::failed;
+          o.error = e.what();
+        }
         std::lock_guard<std::mutex> lk(mu);
-        o.run_id = store.store_run(rec, samples_of(o.result), rep.study_id, pr.point.dump());
-        o.result.samples.clear();  // stored; the report keeps the summary
-      } catch (const std::exception& e) {
-        o.status = RunStatus::failed;
-        o.error = e.what();
+        running.erase(k);
+        ++prog.done;
+        if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
+        if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
+        ran_wall += o.result.wall_s;
+        ++ran_count;
+        rep.outcomes[k] = std::move(o);
+        report(true);
+      } catch (...) {
+        std::lock_guard<std::mutex> lk(mu);
+        if (!fatal) fatal = std::current_exception();
+        stop = true;
+        return;
       }
-      std::lock_guard<std::mutex> lk(mu);
-      running.erase(k);
-      ++prog.done;
-      if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
-      if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
-      ran_wall += o.result.wall_s;
-      ++ran_count;
-      rep.outcomes[k] = std::move(o);
-      report(true);
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  {
+    std::vector<std::thread> pool;
+    try {
+      for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
+    } catch (...) {
+      // No more threads could start: those started and this one do the work.
+    }
+    worker();
+    for (auto& t : pool) t.join();
+  }
+  if (fatal) std::rethrow_exception(fatal);
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (plan.spec.type != StudyType::sweep && !plan.runs.empty())

@@ -61,6 +61,7 @@ struct StudyReport {
   std::string name;
   std::int64_t study_id = 0;
   std::size_t planned = 0, reused = 0, ran = 0, failed = 0;
+  std::size_t reused_other_build = 0;  // reused runs made by another git commit
   double wall_s = 0;
   Parallelism parallel;
   std::vector<RunOutcome> outcomes;  // in plan order

@@ -61,9 +61,11 @@ void write_file(const std::string& path, const std::string& text) {
   f << text;
 }
 
-pid_t spawn(const std::vector<std::string>& args) {
+pid_t spawn(const std::vector<std::string>& args, const char* env_key = nullptr,
+            const char* env_value = nullptr) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (env_key) setenv(env_key, env_value, 1);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -82,6 +84,27 @@ int wait_exit(pid_t pid) {
 std::int64_t scalar(dca::db::Store& s, const std::string& sql) {
   dca::db::Statement st(s.database(), sql);
   return st.step() ? st.column_int(0) : -1;
+}
+
+// Stored runs, read without migrating or locking (the child owns the store).
+std::int64_t stored_runs(const std::string& path) {
+  if (!std::filesystem::exists(path)) return 0;
+  try {
+    dca::db::Database db(path, 1000, true);
+    dca::db::Statement st(db, "SELECT count(*) FROM runs");
+    return st.step() ? st.column_int(0) : 0;
+  } catch (const dca::db::DbError&) {
+    return 0;  // not created or migrated yet
+  }
+}
+
+// Two short runs, then four of about a second each (1 thread, no steady stop):
+// a kill after the second lands inside the third.
+json crash_spec() {
+  json spec = small_spec("crash");
+  spec["stop"] = {{"steady", nullptr}};
+  spec["vary"] = {{{"param", "time.t_max"}, {"values", {0.002, 0.003, 0.05, 0.051, 0.052, 0.053}}}};
+  return spec;
 }
 
 std::string integrity(dca::db::Store& s) {
@@ -316,24 +339,15 @@ TEST_CASE("Parallelism: whole runs per core while runs remain, threads for the l
 TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and resumes",
           "[study][crash]") {
   TempPath db, spec_file(".json");
-  json spec = small_spec("crash", 0.03, 20);
-  spec["vary"] = {{{"param", "alpha1"}, {"range", {{"from", 2e-4}, {"to", 5e-4}, {"count", 6}}}}};
+  const json spec = crash_spec();
   write_file(spec_file.str(), spec.dump());
   const pid_t pid = spawn(
       {DCA_EXE, "study", spec_file.str(), "--db", db.str(), "--jobs", "1", "--threads", "1", "-q"});
   REQUIRE(pid > 0);
-  // Kill it once two runs are stored, while the third is in flight.
-  std::int64_t stored = 0;
-  for (int k = 0; k < 600 && stored < 2; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (std::filesystem::exists(db.str())) {
-      try {
-        dca::db::Store s(db.str());
-        stored = s.run_count();
-      } catch (const dca::db::DbError&) {
-      }
-    }
-  }
+  // Kill it once two runs are stored, while the third (about a second) is in flight.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (stored_runs(db.str()) < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   kill(pid, SIGKILL);
   CHECK(wait_exit(pid) == -SIGKILL);
   dca::db::Store store(db.str());
@@ -342,21 +356,53 @@ TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and r
   INFO("runs stored when killed: " << before);
   REQUIRE(before >= 2);
   REQUIRE(before < 6);  // killed mid-way, not after the end
-  // Every stored run is whole: its samples are all there, numbered from 0.
-  for (const auto& r : store.runs()) {
-    const auto n =
-        scalar(store, "SELECT count(*) FROM samples WHERE run_id = " + std::to_string(r.id));
-    CHECK(n > 0);
-    CHECK(scalar(store, "SELECT max(seq) FROM samples WHERE run_id = " + std::to_string(r.id)) ==
-          n - 1);
-  }
+  CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+        0);
   const auto rep = run_study(plan_of(spec, &store), store);
   CHECK(rep.reused == static_cast<std::size_t>(before));
   CHECK(rep.ran == 6 - static_cast<std::size_t>(before));
   CHECK(store.run_count() == 6);
   CHECK(scalar(store, "SELECT count(DISTINCT hash) FROM runs") == 6);
+  // Every run is whole: as many samples as a fresh run of the same scene gives
+  // (the engine is deterministic), numbered from 0.
   const Plan p = plan_of(spec, &store);
-  for (const auto& r : p.runs) CHECK(store.find_run(r.hash));
+  for (const auto& r : p.runs) {
+    const auto rec = store.find_run(r.hash);
+    REQUIRE(rec);
+    dca::core::Simulation<2> sim(r.scene);
+    const auto fresh = sim.run();
+    const auto id = std::to_string(rec->id);
+    CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id = " + id) ==
+          static_cast<std::int64_t>(fresh.samples.size()));
+    CHECK(scalar(store, "SELECT max(seq) FROM samples WHERE run_id = " + id) ==
+          static_cast<std::int64_t>(fresh.samples.size()) - 1);
+  }
+}
+
+TEST_CASE("Study: a process killed inside a run's transaction leaves no trace of that run",
+          "[study][crash]") {
+  TempPath db, spec_file(".json");
+  json spec = small_spec("commit");
+  spec["vary"] = {{{"param", "alpha1"}, {"values", {2e-4, 3e-4, 4e-4}}}};
+  write_file(spec_file.str(), spec.dump());
+  // Killed with run 2 and all its samples written but not committed.
+  const pid_t pid = spawn(
+      {DCA_EXE, "study", spec_file.str(), "--db", db.str(), "--jobs", "1", "--threads", "1", "-q"},
+      "DCA_FAULT_KILL_BEFORE_COMMIT", "2");
+  CHECK(wait_exit(pid) == -SIGKILL);
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  CHECK(store.run_count() == 1);
+  CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+        0);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 1);
+  const Plan p = plan_of(spec, &store);
+  CHECK(store.find_run(p.runs[0].hash));
+  CHECK_FALSE(store.find_run(p.runs[1].hash));
+  const auto rep = run_study(p, store);
+  CHECK(rep.reused == 1);
+  CHECK(rep.ran == 2);
+  CHECK(store.run_count() == 3);
 }
 
 TEST_CASE("Study: two processes on one store do not corrupt it", "[study][crash]") {
@@ -384,13 +430,13 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   // calibrated points, so gamma interpolates).
   dca::db::ResultRecord st;
   st.kind = "surface_tension";
-  st.result_json = json({{"target_gamma", 0.28},
-                         {"alpha1_for_target", 5.3e-4},
-                         {"alpha1_for_target_interp", 5.3e-4},
-                         {"points",
-                          {{{"alpha1", 4.6e-4}, {"gamma", 0.257}},
-                           {{"alpha1", 5.5e-4}, {"gamma", 0.285}}}}})
-                       .dump();
+  st.result_json =
+      json({{"target_gamma", 0.28},
+            {"alpha1_for_target", 5.3e-4},
+            {"alpha1_for_target_interp", 5.3e-4},
+            {"points",
+             {{{"alpha1", 4.6e-4}, {"gamma", 0.257}}, {{"alpha1", 5.5e-4}, {"gamma", 0.285}}}}})
+          .dump();
   store.store_calibration(st);
   dca::db::ResultRecord ca;
   ca.kind = "contact_angle";
@@ -398,10 +444,12 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   store.store_calibration(ca);
   const std::string dir = std::string(DCA_SOURCE_DIR) + "/studies/presets/";
   const std::vector<std::pair<std::string, std::size_t>> want{
-      {"surface_tension", 7}, {"surface_tension_quick", 7}, {"contact_angle", 6},
-      {"contact_angle_quick", 6}, {"fig6", 60},           {"fig6_quick", 12},
-      {"fig8_12", 72},        {"fig8_12_quick", 12},      {"fig13", 48},
-      {"fig13_quick", 3},     {"quasi_static", 2},        {"quasi_static_quick", 2},
+      {"surface_tension", 7}, {"surface_tension_quick", 7},
+      {"contact_angle", 6},   {"contact_angle_quick", 6},
+      {"fig6", 60},           {"fig6_quick", 12},
+      {"fig8_12", 72},        {"fig8_12_quick", 12},
+      {"fig13", 48},          {"fig13_quick", 3},
+      {"quasi_static", 2},    {"quasi_static_quick", 2},
       {"quick_sweep", 4}};
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -423,4 +471,30 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   for (std::size_t k = 0; k < fig13.runs.size(); ++k)
     CHECK(at(fig13, k, "forces.interfacial_viscosity.eta_star") ==
           Approx(0.075 * at(fig13, k, "material.eta")).epsilon(1e-14));
+}
+
+TEST_CASE("Study: a calibration is used only at its own resolution, kernel and pair law",
+          "[study]") {
+  TempPath t;
+  dca::db::Store store(t.str());
+  json st = small_spec("st25", 0.004);
+  st["type"] = "surface_tension";
+  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
+  st["target"] = 0.05;
+  REQUIRE(run_study(plan_of(st, &store), store).calibration_id > 0);
+  json sweep = small_spec("coarser");
+  sweep["use_calibrations"] = {"alpha1"};
+  CHECK_NOTHROW(plan_of(sweep, &store));
+  sweep["set"]["resolution.L0"] = 5e-5;
+  CHECK_THROWS_WITH(plan_of(sweep, &store),
+                    Catch::Contains("calibrate at this resolution") && Catch::Contains("5e-05"));
+}
+
+TEST_CASE("Store: read-only opening refuses a file that is not a current dca store",
+          "[db][store]") {
+  TempPath t;
+  { dca::db::Database db(t.str()); }
+  CHECK_THROWS_WITH(dca::db::Store::read_only(t.str()), Catch::Contains("schema version 0"));
+  { dca::db::Store s(t.str()); }
+  CHECK(dca::db::Store::read_only(t.str()).run_count() == 0);
 }
