@@ -123,8 +123,12 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
                       {"stored", static_cast<bool>(stored[k])},
                       {"point", plan.runs[k].point}});
     }
-    const auto par = studies::choose_parallelism(
-        plan.runs.size() - n_stored, studies::default_cores(), jobs, static_cast<int>(c.threads));
+    std::size_t particles = 0;
+    for (std::size_t k = 0; k < plan.runs.size(); ++k)
+      if (!stored[k]) particles = std::max(particles, studies::particle_count(plan.runs[k].scene));
+    const auto par =
+        studies::choose_parallelism(plan.runs.size() - n_stored, studies::default_cores(), jobs,
+                                    static_cast<int>(c.threads), particles);
     json j = {{"study", spec.name},
               {"type", studies::to_string(spec.type)},
               {"scene", spec.scene_path},

@@ -140,6 +140,13 @@ void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
 
 }  // namespace
 
+std::size_t particle_count(const core::Scene& s) {
+  std::size_t n = 0;
+  for (const auto& b : s.blocks)
+    n += static_cast<std::size_t>(b.cells[0]) * b.cells[1] * (s.dimension == 3 ? b.cells[2] : 1);
+  return n;
+}
+
 int default_cores() {
   return omp_get_num_procs();
 }
@@ -156,7 +163,8 @@ const char* to_string(RunStatus s) {
   return "ran";
 }
 
-Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int threads) {
+Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int threads,
+                               std::size_t particles) {
   Parallelism p;
   cores = std::max(cores, 1);
   const int n = static_cast<int>(std::min<std::size_t>(runs, 1 << 20));
@@ -175,16 +183,20 @@ Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int thread
   }
   if (n == 0) {
     p.how = "nothing to run: every planned run is stored";
-  } else if (n >= 2) {
+  } else if (n >= 2 && particles < kParallelRunsBelow) {
     p.jobs = std::min(n, cores);
     p.threads = std::max(1, cores / p.jobs);
     p.how = std::to_string(p.jobs) + " runs at a time, " + std::to_string(p.threads) +
-            " thread(s) each: runs are independent, and a run's probes and cell sort are serial, "
-            "so whole runs per core use the cores better than threads inside one run";
+            " thread(s) each: runs of " + std::to_string(particles) + " particles (< " +
+            std::to_string(kParallelRunsBelow) + ") give threads little work per step";
   } else {
     p.jobs = 1;
     p.threads = cores;
-    p.how = "one run with " + std::to_string(cores) + " threads (one run to do)";
+    p.how = "one run at a time with " + std::to_string(cores) + " threads" +
+            (n >= 2 ? " (runs of " + std::to_string(particles) +
+                          " particles: the same throughput as parallel runs, measured, and no "
+                          "core idles behind the last long run)"
+                    : std::string(" (one run to do)"));
   }
   return p;
 }
@@ -219,7 +231,9 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
     }
   }
   const int cores = opt.cores > 0 ? opt.cores : default_cores();
-  rep.parallel = choose_parallelism(todo.size(), cores, opt.jobs, opt.threads);
+  std::size_t particles = 0;
+  for (auto k : todo) particles = std::max(particles, particle_count(plan.runs[k].scene));
+  rep.parallel = choose_parallelism(todo.size(), cores, opt.jobs, opt.threads, particles);
 
   std::mutex mu;  // guards the store, the report and the progress state
   StudyProgress prog;

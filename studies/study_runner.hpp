@@ -52,10 +52,16 @@ struct Parallelism {
   int jobs = 1, threads = 1;
   std::string how;
 };
-// The rule: independent runs in parallel (one per core) while there are
-// enough of them, since a run's probes and cell sort are serial; a single
-// remaining run gets every core as threads.
-Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int threads);
+// The rule, by run size: runs smaller than kParallelRunsBelow particles go one
+// per core (threads would have little work per step); larger runs go one at a
+// time with every core as threads: on this 2-core machine two tube runs took
+// the same wall time either way (17.7/16.9 s parallel, 17.5/18.3 s threaded),
+// and threads leave no core idle behind the study's last, longest run.
+// `particles` is the largest run's particle count.
+constexpr std::size_t kParallelRunsBelow = 1000;
+Parallelism choose_parallelism(std::size_t runs, int cores, int jobs, int threads,
+                               std::size_t particles);
+std::size_t particle_count(const core::Scene& s);
 
 struct StudyReport {
   std::string name;

@@ -321,19 +321,23 @@ TEST_CASE("Study: calibrations are stored with their runs and read by later stud
   CHECK_THROWS_WITH(plan_of(sweep, &store), Catch::Contains("tube probe"));
 }
 
-TEST_CASE("Parallelism: whole runs per core while runs remain, threads for the last", "[study]") {
-  auto p = choose_parallelism(10, 2, 0, 0);
+TEST_CASE("Parallelism: small runs one per core, large runs one at a time with all threads",
+          "[study]") {
+  auto p = choose_parallelism(10, 2, 0, 0, 500);
   CHECK(p.jobs == 2);
   CHECK(p.threads == 1);
-  p = choose_parallelism(1, 2, 0, 0);
+  p = choose_parallelism(10, 2, 0, 0, 7136);
   CHECK(p.jobs == 1);
   CHECK(p.threads == 2);
-  p = choose_parallelism(10, 8, 0, 2);
+  p = choose_parallelism(1, 2, 0, 0, 500);
+  CHECK(p.jobs == 1);
+  CHECK(p.threads == 2);
+  p = choose_parallelism(10, 8, 0, 2, 7136);
   CHECK(p.jobs == 4);
-  p = choose_parallelism(10, 2, 1, 0);
-  CHECK(p.jobs == 1);
-  CHECK(p.threads == 2);
-  CHECK(choose_parallelism(0, 2, 0, 0).how.find("nothing to run") != std::string::npos);
+  p = choose_parallelism(10, 2, 2, 0, 7136);
+  CHECK(p.jobs == 2);
+  CHECK(p.threads == 1);
+  CHECK(choose_parallelism(0, 2, 0, 0, 0).how.find("nothing to run") != std::string::npos);
 }
 
 TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and resumes",
