@@ -42,6 +42,15 @@ json small_spec(const std::string& name, double t_max = 0.002, int cells = 12) {
             {"geometry.blocks", json::array({{{"phase", "liquid"}, {"cells", {cells, cells}}}})}}}};
 }
 
+// A surface-tension calibration of three tiny droplets (alpha1 for 0.05 N/m).
+json tiny_calibration() {
+  json st = small_spec("st", 0.004);
+  st["type"] = "surface_tension";
+  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
+  st["target"] = 0.05;
+  return st;
+}
+
 Plan plan_of(const json& spec, dca::db::Store* store = nullptr) {
   return plan_study(parse_study_spec(spec, "", "test spec"), store);
 }
@@ -294,11 +303,7 @@ TEST_CASE("Study: stored runs are reused, and a run that throws is failed and no
 TEST_CASE("Study: calibrations are stored with their runs and read by later studies", "[study]") {
   TempPath t;
   dca::db::Store store(t.str());
-  json st = small_spec("st", 0.004);
-  st["type"] = "surface_tension";
-  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
-  st["target"] = 0.05;
-  const auto rep = run_study(plan_of(st, &store), store);
+  const auto rep = run_study(plan_of(tiny_calibration(), &store), store);
   INFO(rep.calibration_error);
   REQUIRE(rep.calibration_id > 0);
   const auto cal = store.latest_calibration("surface_tension");
@@ -481,11 +486,7 @@ TEST_CASE("Study: a calibration is used only at its own resolution, kernel and p
           "[study]") {
   TempPath t;
   dca::db::Store store(t.str());
-  json st = small_spec("st25", 0.004);
-  st["type"] = "surface_tension";
-  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
-  st["target"] = 0.05;
-  REQUIRE(run_study(plan_of(st, &store), store).calibration_id > 0);
+  REQUIRE(run_study(plan_of(tiny_calibration(), &store), store).calibration_id > 0);
   json sweep = small_spec("coarser");
   sweep["use_calibrations"] = {"alpha1"};
   CHECK_NOTHROW(plan_of(sweep, &store));
