@@ -123,9 +123,10 @@ PowerLawFit fit_power_law(const std::vector<AnglePoint>& points, const PowerLawO
   for (const auto& u : used) {
     fit.ca_lo = std::min(fit.ca_lo, u.ca), fit.ca_hi = std::max(fit.ca_hi, u.ca);
     const double model = fit.A * std::pow(u.ca, fit.B);
-    const double r = opt.space == FitSpace::linear
-                         ? (any_sigma ? 1.0 / (u.sigma > 0 ? u.sigma : fallback) : 1.0) * (model - u.y)
-                         : std::log(model) - std::log(u.y);
+    const double r =
+        opt.space == FitSpace::linear
+            ? (any_sigma ? 1.0 / (u.sigma > 0 ? u.sigma : fallback) : 1.0) * (model - u.y)
+            : std::log(model) - std::log(u.y);
     rss += r * r;
   }
   fit.rms = std::sqrt(rss / used.size());

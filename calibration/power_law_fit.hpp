@@ -29,18 +29,18 @@ enum class FitSpace { linear, log };
 struct PowerLawOptions {
   FitForm form = FitForm::plain;
   FitSpace space = FitSpace::linear;
-  double theta_s = 0;         // quasi-static angle of the same direction, degrees
-  double ca_min = 1e-4;       // points with Ca < ca_min are left out (rate-independent)
-  double huber = 0;           // > 0: Huber loss with this scale (in residual units)
+  double theta_s = 0;    // quasi-static angle of the same direction, degrees
+  double ca_min = 1e-4;  // points with Ca < ca_min are left out (rate-independent)
+  double huber = 0;      // > 0: Huber loss with this scale (in residual units)
 };
 
 struct PowerLawFit {
   double A = 0, B = 0, A_stderr = 0, B_stderr = 0;
   double cov_AB = 0;
-  double cor = 0;       // Pearson correlation of ln y and ln Ca over the fitted points
-  double rms = 0;       // root-mean-square residual in the fit space
-  std::size_t n = 0;    // points fitted
-  std::size_t left_out = 0;  // below ca_min (or y <= 0 in log space)
+  double cor = 0;               // Pearson correlation of ln y and ln Ca over the fitted points
+  double rms = 0;               // root-mean-square residual in the fit space
+  std::size_t n = 0;            // points fitted
+  std::size_t left_out = 0;     // below ca_min (or y <= 0 in log space)
   double ca_lo = 0, ca_hi = 0;  // the Ca range fitted
   double ca_min = 0;
   std::string form, space, termination;

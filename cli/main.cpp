@@ -104,6 +104,56 @@ int main(int argc, char** argv) {
                   "list the planned runs and whether each is stored; run nothing");
   add_common(study);
 
+  dca::cli::FitArgs fa;
+  auto* fit = app.add_subcommand(
+      "fit",
+      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta* and direction");
+  fit->add_option("--db", fa.db, "SQLite store")->required();
+  fit->add_option("--study", fa.study, "only this study's runs (by name; default: all tube runs)");
+  fit->add_option("--eta-star", fa.eta_star, "only runs at this eta* (Pa s)");
+  fit->add_option("--theta-s-adv", fa.theta_s_adv,
+                  "quasi-static advancing angle, deg (default: the slowest advancing run)");
+  fit->add_option("--theta-s-rec", fa.theta_s_rec,
+                  "quasi-static receding angle, deg (default: the slowest receding run)");
+  fit->add_option("--form", fa.form, "plain or normalised (divided by 1 + cos theta_s)")
+      ->capture_default_str();
+  fit->add_option("--space", fa.space,
+                  "linear (weighted by the angles' standard errors) or log (log-log)")
+      ->capture_default_str();
+  fit->add_option("--ca-min", fa.ca_min,
+                  "leave out runs below this Ca (rate-independent; the paper: 1e-4)")
+      ->capture_default_str();
+  fit->add_option("--huber", fa.huber, "Huber loss scale in residual units (0 = least squares)")
+      ->capture_default_str();
+  add_common(fit);
+
+  double corr_theta = 0, cox_ln = 10;
+  std::string corr_range = "1e-5:1e-1";
+  int corr_points = 9;
+  auto* corr = app.add_subcommand(
+      "correlations", "theta_d from the Jiang, Bracke, Seebergh-Berg and Cox-Voinov correlations");
+  corr->add_option("--theta-s", corr_theta, "static angle, degrees")->required();
+  corr->add_option("--ca", corr_range, "Ca range LO:HI (log-spaced)")->capture_default_str();
+  corr->add_option("--points", corr_points, "number of Ca values")->capture_default_str();
+  corr->add_option("--cox-ln", cox_ln, "ln(L/Ls) of the Cox-Voinov law")->capture_default_str();
+  add_common(corr);
+
+  dca::cli::InvertArgs ia;
+  auto* inv = app.add_subcommand(
+      "invert", "find the eta* (or slip length) whose theta_d(Ca) best matches a lab curve");
+  inv->add_option("--target", ia.target, "lab CSV: ca (or speed), theta_d, [direction], [sigma]")
+      ->required();
+  inv->add_option("--db", ia.db, "SQLite store holding power-law fits (dca fit)")->required();
+  inv->add_option("--study", ia.study, "use only the fits of this study");
+  inv->add_option("--param", ia.param, "eta_star or slip_length (reported through Eq. 18)")
+      ->capture_default_str();
+  inv->add_option("--direction", ia.direction, "advancing or receding")->capture_default_str();
+  inv->add_option("--eta", ia.eta, "viscosity for a speed column, Pa s");
+  inv->add_option("--gamma", ia.gamma, "surface tension for a speed column, N/m");
+  inv->add_option("--verify", ia.verify,
+                  "sweep spec to rerun at the best eta* (through the study manager) and compare");
+  add_common(inv);
+
   std::string ex_table = "samples", ex_format = "csv", ex_study, ex_out;
   auto* exp = app.add_subcommand("export", "write a table of the store as CSV or JSON");
   exp->add_option("--db", db_path, "SQLite store")->required();
@@ -167,6 +217,9 @@ int main(int argc, char** argv) {
     if (*fpc) return dca::cli::cmd_force_profile(fp_scene, sets, c);
     if (*prm) return dca::cli::cmd_params(c);
     if (*study) return dca::cli::cmd_study(spec_path, db_path, plan_only, jobs, c);
+    if (*inv) return dca::cli::cmd_invert(ia, c);
+    if (*fit) return dca::cli::cmd_fit(fa, c);
+    if (*corr) return dca::cli::cmd_correlations(corr_theta, corr_range, corr_points, cox_ln, c);
     if (*exp) return dca::cli::cmd_export(db_path, ex_table, ex_format, ex_study, ex_out, c);
     if (*bench) return dca::cli::cmd_bench(bo, c);
     if (*st) {

@@ -39,6 +39,19 @@ nlohmann::json run_study_spec(const dca::studies::StudySpec& spec, const std::st
                               bool plan_only, int jobs, const Common& c, bool print);
 int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
               const Common& c);
+struct FitArgs {
+  std::string db, study, form = "plain", space = "linear";
+  std::optional<double> eta_star, theta_s_adv, theta_s_rec;
+  double ca_min = 1e-4, huber = 0;
+};
+int cmd_fit(const FitArgs& a, const Common& c);
+int cmd_correlations(double theta_s, const std::string& range, int points, double cox_ln,
+                     const Common& c);
+struct InvertArgs {
+  std::string target, db, study, param = "eta_star", direction = "advancing", verify;
+  std::optional<double> eta, gamma;
+};
+int cmd_invert(const InvertArgs& a, const Common& c);
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,
                const std::string& study, const std::string& out, const Common& c);
 

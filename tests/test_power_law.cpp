@@ -65,9 +65,10 @@ TEST_CASE("PowerLaw: points below ca_min are left out and the range is reported"
   CHECK(f.A == Approx(0.8).epsilon(1e-6));
 }
 
-TEST_CASE("PowerLaw: noisy data give A and B within their errors, and the errors match a "
-          "Monte Carlo estimate within 20 %",
-          "[fit]") {
+TEST_CASE(
+    "PowerLaw: noisy data give A and B within their errors, and the errors match a "
+    "Monte Carlo estimate within 20 %",
+    "[fit]") {
   std::mt19937_64 rng(12345);
   PowerLawOptions o;
   o.theta_s = 69.53;
@@ -96,8 +97,7 @@ TEST_CASE("PowerLaw: noisy data give A and B within their errors, and the errors
   CHECK(mean_sb == Approx(sb).epsilon(0.2));
 }
 
-TEST_CASE("PowerLaw: a Huber loss resists one outlier that moves plain least squares",
-          "[fit]") {
+TEST_CASE("PowerLaw: a Huber loss resists one outlier that moves plain least squares", "[fit]") {
   std::mt19937_64 rng(7);
   auto pts = synthetic(1.5, 0.531, 69.53, 0.2, &rng);
   pts[6].theta_d += 15;  // one bad run

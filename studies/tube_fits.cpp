@@ -1,0 +1,124 @@
+#include "studies/tube_fits.hpp"
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+using nlohmann::json;
+
+namespace dca::studies {
+namespace {
+
+struct Row {
+  std::int64_t id;
+  double ca, theta_d, theta_std;
+};
+
+double num(const json& j, const char* k) {
+  return j.contains(k) && j[k].is_number() ? j[k].get<double>() : std::nan("");
+}
+
+}  // namespace
+
+json to_json(const TubeFit& f) {
+  json j = {{"eta_star", f.eta_star}, {"direction", f.direction},
+            {"theta_s", f.theta_s},   {"theta_s_source", f.theta_s_source},
+            {"run_ids", f.run_ids},   {"fit_id", f.fit_id}};
+  if (!f.error.empty()) {
+    j["error"] = f.error;
+    return j;
+  }
+  const auto& p = f.fit;
+  j.update({{"A", p.A},
+            {"B", p.B},
+            {"A_stderr", p.A_stderr},
+            {"B_stderr", p.B_stderr},
+            {"cov_AB", p.cov_AB},
+            {"cor", p.cor},
+            {"rms", p.rms},
+            {"n", p.n},
+            {"left_out", p.left_out},
+            {"ca_lo", p.ca_lo},
+            {"ca_hi", p.ca_hi},
+            {"ca_min", p.ca_min},
+            {"form", p.form},
+            {"space", p.space},
+            {"termination", p.termination},
+            {"paper_B", f.paper_B ? json(*f.paper_B) : json(nullptr)}});
+  return j;
+}
+
+std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) {
+  std::optional<std::int64_t> study_id;
+  if (opt.study) {
+    const auto s = store.study(*opt.study);
+    if (!s)
+      throw std::invalid_argument("--study: no study named '" + *opt.study + "' in the store");
+    study_id = s->id;
+  }
+  // (eta*, direction) -> rows with an angle
+  std::map<std::pair<double, std::string>, std::vector<Row>> groups;
+  for (const auto& r : store.runs(study_id)) {
+    const json scene = json::parse(r.scene_json, nullptr, false);
+    const json sum = json::parse(r.summary_json, nullptr, false);
+    if (!scene.is_object() || !sum.is_object() || !scene.contains("probes") ||
+        !scene["probes"].contains("tube") || !scene.contains("substrate"))
+      continue;
+    const double th = num(sum, "theta_d"), ca = num(sum, "ca");
+    if (!std::isfinite(th) || !(ca > 0)) continue;
+    const double eta = std::isfinite(num(sum, "eta_star")) ? num(sum, "eta_star") : 0.0;
+    if (opt.eta_star && std::abs(eta - *opt.eta_star) > 1e-12 * std::max(1.0, *opt.eta_star))
+      continue;
+    const std::string dir = scene["substrate"].value("direction", "advancing");
+    const double se = num(sum, "theta_d_stderr");
+    groups[{eta, dir}].push_back({r.id, ca, th, std::isfinite(se) ? se : 0.0});
+  }
+  if (groups.empty())
+    throw std::invalid_argument("no capillary-tube runs with a theta_d and Ca > 0" +
+                                std::string(opt.study ? " in study '" + *opt.study + "'" : "") +
+                                (opt.eta_star ? " at that eta*" : ""));
+  std::vector<TubeFit> out;
+  for (auto& [key, rows] : groups) {
+    TubeFit f;
+    f.eta_star = key.first;
+    f.direction = key.second;
+    const auto& given = f.direction == "advancing" ? opt.theta_s_advancing : opt.theta_s_receding;
+    if (given) {
+      f.theta_s = *given;
+      f.theta_s_source = "given";
+    } else {
+      const auto slow = std::min_element(rows.begin(), rows.end(),
+                                         [](const Row& a, const Row& b) { return a.ca < b.ca; });
+      f.theta_s = slow->theta_d;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "slowest run (Ca = %.3g)", slow->ca);
+      f.theta_s_source = buf;
+    }
+    if (std::abs(f.eta_star - 0.003) < 1e-9) f.paper_B = f.direction == "advancing" ? 0.531 : 0.406;
+    std::vector<calibration::AnglePoint> pts;
+    for (const auto& r : rows) {
+      pts.push_back({r.ca, r.theta_d, r.theta_std});
+      f.run_ids.push_back(r.id);
+    }
+    calibration::PowerLawOptions po = opt.fit;
+    po.theta_s = f.theta_s;
+    try {
+      f.fit = calibration::fit_power_law(pts, po);
+      db::ResultRecord rec;
+      rec.study_id = study_id;
+      rec.kind = "power_law";
+      json j = to_json(f);
+      j["huber"] = po.huber > 0 ? json(po.huber) : json(nullptr);
+      if (opt.study) j["study"] = *opt.study;
+      rec.result_json = j.dump();
+      rec.run_ids = f.run_ids;
+      f.fit_id = store.store_fit(rec);
+    } catch (const std::invalid_argument& e) {
+      f.error = e.what();
+    }
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace dca::studies
