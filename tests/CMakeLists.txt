@@ -50,3 +50,20 @@ add_test(NAME "CLI: dca export refuses an unknown table and lists the allowed on
 set_tests_properties("CLI: dca export refuses an unknown table and lists the allowed ones"
   PROPERTIES PASS_REGULAR_EXPRESSION "allowed studies, runs, study_runs, samples, calibrations, fits"
   DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
+
+# dca correlations, dca invert and dca fit: keys and errors.
+add_test(NAME "CLI: dca correlations --json gives ca, jiang, bracke, seebergh_berg, cox_voinov"
+         COMMAND dca correlations --theta-s 69.53 --ca 1e-5:1e-1 --points 3 --json)
+set_tests_properties("CLI: dca correlations --json gives ca, jiang, bracke, seebergh_berg, cox_voinov"
+  PROPERTIES PASS_REGULAR_EXPRESSION "\"bracke\".*\"ca\": 1e-05.*\"cox_voinov\".*\"jiang\".*\"seebergh_berg\"")
+add_test(NAME "CLI: dca invert names the line and column of a bad lab file"
+         COMMAND dca invert --target ${PROJECT_SOURCE_DIR}/tests/data/bad_lab.csv
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db)
+set_tests_properties("CLI: dca invert names the line and column of a bad lab file" PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_lab.csv:3: column theta_d: 'not-a-number' is not a finite number"
+  DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
+add_test(NAME "CLI: dca fit says when a store holds no tube runs"
+         COMMAND dca fit --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db)
+set_tests_properties("CLI: dca fit says when a store holds no tube runs" PROPERTIES
+  PASS_REGULAR_EXPRESSION "no capillary-tube runs with a theta_d"
+  DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
