@@ -44,10 +44,13 @@ PowerLawFit fit_power_law(const std::vector<AnglePoint>& points, const PowerLawO
     throw std::invalid_argument("theta_s: allowed (0, 180) degrees");
   if (!(opt.ca_min >= 0) || !std::isfinite(opt.ca_min))
     throw std::invalid_argument("ca_min: allowed [0, inf)");
+  if (!(opt.sigma_floor >= 0) || !std::isfinite(opt.sigma_floor))
+    throw std::invalid_argument("sigma_floor: allowed [0, inf) degrees");
   if (!(opt.huber >= 0) || !std::isfinite(opt.huber))
     throw std::invalid_argument("huber: allowed [0, inf) (0 = plain least squares)");
   PowerLawFit fit;
   fit.ca_min = opt.ca_min;
+  fit.sigma_floor = opt.sigma_floor;
   fit.form = opt.form == FitForm::plain ? "plain" : "normalised";
   fit.space = opt.space == FitSpace::linear ? "linear" : "log";
   struct Used {
@@ -63,7 +66,8 @@ PowerLawFit fit_power_law(const std::vector<AnglePoint>& points, const PowerLawO
       ++fit.left_out;
       continue;
     }
-    double sigma = std::abs(std::sin(p.theta_d * kDeg)) * p.theta_std * kDeg;
+    const double st = std::hypot(p.theta_std, opt.sigma_floor);
+    double sigma = std::abs(std::sin(p.theta_d * kDeg)) * st * kDeg;
     if (opt.form == FitForm::normalised) sigma /= 1 + std::cos(opt.theta_s * kDeg);
     any_sigma = any_sigma || sigma > 0;
     used.push_back({p.ca, y, sigma});

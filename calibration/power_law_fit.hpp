@@ -32,6 +32,9 @@ struct PowerLawOptions {
   double theta_s = 0;    // quasi-static angle of the same direction, degrees
   double ca_min = 1e-4;  // points with Ca < ca_min are left out (rate-independent)
   double huber = 0;      // > 0: Huber loss with this scale (in residual units)
+  // Added in quadrature to each point's theta_std (degrees): a run's standard
+  // error counts only its own samples, not the run-to-run scatter.
+  double sigma_floor = 0;
 };
 
 struct PowerLawFit {
@@ -42,7 +45,7 @@ struct PowerLawFit {
   std::size_t n = 0;            // points fitted
   std::size_t left_out = 0;     // below ca_min (or y <= 0 in log space)
   double ca_lo = 0, ca_hi = 0;  // the Ca range fitted
-  double ca_min = 0;
+  double ca_min = 0, sigma_floor = 0;
   std::string form, space, termination;
 };
 

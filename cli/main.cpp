@@ -123,6 +123,10 @@ int main(int argc, char** argv) {
   fit->add_option("--ca-min", fa.ca_min,
                   "leave out runs below this Ca (rate-independent; the paper: 1e-4)")
       ->capture_default_str();
+  fit->add_option("--sigma-floor", fa.sigma_floor,
+                  "deg added in quadrature to each run's theta_d standard error (run-to-run "
+                  "scatter: README, cut-off ties)")
+      ->capture_default_str();
   fit->add_option("--huber", fa.huber, "Huber loss scale in residual units (0 = least squares)")
       ->capture_default_str();
   add_common(fit);

@@ -34,6 +34,7 @@ int cmd_fit(const FitArgs& a, const Common& c) {
   o.fit.space = a.space == "linear" ? calibration::FitSpace::linear : calibration::FitSpace::log;
   o.fit.ca_min = a.ca_min;
   o.fit.huber = a.huber;
+  o.fit.sigma_floor = a.sigma_floor;
   db::Store store(a.db);
   const auto fits = studies::fit_tube_runs(store, o);
   json out = json::array();

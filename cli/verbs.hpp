@@ -42,7 +42,7 @@ int cmd_study(const std::string& spec_path, const std::string& db_path, bool pla
 struct FitArgs {
   std::string db, study, form = "plain", space = "linear";
   std::optional<double> eta_star, theta_s_adv, theta_s_rec;
-  double ca_min = 1e-4, huber = 0;
+  double ca_min = 1e-4, huber = 0, sigma_floor = 0.8;
 };
 int cmd_fit(const FitArgs& a, const Common& c);
 int cmd_correlations(double theta_s, const std::string& range, int points, double cox_ln,

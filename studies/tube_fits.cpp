@@ -42,6 +42,7 @@ json to_json(const TubeFit& f) {
             {"ca_hi", p.ca_hi},
             {"ca_min", p.ca_min},
             {"form", p.form},
+            {"sigma_floor", p.sigma_floor},
             {"space", p.space},
             {"termination", p.termination},
             {"paper_B", f.paper_B ? json(*f.paper_B) : json(nullptr)}});

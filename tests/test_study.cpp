@@ -452,14 +452,20 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   ca.result_json = json({{"target_theta", 65}, {"alpha2_for_target", 2.7e-4}}).dump();
   store.store_calibration(ca);
   const std::string dir = std::string(DCA_SOURCE_DIR) + "/studies/presets/";
-  const std::vector<std::pair<std::string, std::size_t>> want{
-      {"surface_tension", 7}, {"surface_tension_quick", 7},
-      {"contact_angle", 6},   {"contact_angle_quick", 6},
-      {"fig6", 60},           {"fig6_quick", 12}, {"fig6_fast", 28},
-      {"fig8_12", 72},        {"fig8_12_quick", 12},
-      {"fig13", 48},          {"fig13_quick", 3},
-      {"quasi_static", 2},    {"quasi_static_quick", 2},
-      {"quick_sweep", 4}};
+  const std::vector<std::pair<std::string, std::size_t>> want{{"surface_tension", 7},
+                                                              {"surface_tension_quick", 7},
+                                                              {"contact_angle", 6},
+                                                              {"contact_angle_quick", 6},
+                                                              {"fig6", 60},
+                                                              {"fig6_quick", 12},
+                                                              {"fig6_fast", 28},
+                                                              {"fig8_12", 72},
+                                                              {"fig8_12_quick", 12},
+                                                              {"fig13", 48},
+                                                              {"fig13_quick", 3},
+                                                              {"quasi_static", 2},
+                                                              {"quasi_static_quick", 2},
+                                                              {"quick_sweep", 4}};
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;
