@@ -1,4 +1,5 @@
 #include "db/store.hpp"
+#include "db/schema.hpp"
 
 #include <sqlite3.h>
 
@@ -11,87 +12,6 @@
 
 namespace dca::db {
 namespace {
-
-// Version 1: studies, runs, their link and samples.
-const char* const kSchemaV1 = R"sql(
-CREATE TABLE studies (
-  id INTEGER PRIMARY KEY,
-  name TEXT NOT NULL,
-  type TEXT NOT NULL,
-  spec_json TEXT NOT NULL,
-  spec_hash TEXT NOT NULL,
-  created TEXT NOT NULL,
-  UNIQUE (name, spec_hash)
-);
-CREATE TABLE runs (
-  id INTEGER PRIMARY KEY,
-  hash TEXT NOT NULL UNIQUE,
-  scene_name TEXT NOT NULL,
-  scene_json TEXT NOT NULL,
-  engine_version TEXT NOT NULL,
-  git_hash TEXT NOT NULL,
-  build_type TEXT NOT NULL,
-  threads INTEGER NOT NULL,
-  started TEXT NOT NULL,
-  finished TEXT NOT NULL,
-  wall_s REAL NOT NULL,
-  steps INTEGER NOT NULL,
-  t_end REAL NOT NULL,
-  particles INTEGER NOT NULL,
-  termination TEXT NOT NULL,
-  detail TEXT NOT NULL,
-  summary_json TEXT NOT NULL,
-  warnings_json TEXT NOT NULL
-);
-CREATE TABLE study_runs (
-  study_id INTEGER NOT NULL REFERENCES studies(id),
-  run_id INTEGER NOT NULL REFERENCES runs(id),
-  point_json TEXT NOT NULL,
-  PRIMARY KEY (study_id, run_id)
-);
-CREATE TABLE samples (
-  run_id INTEGER NOT NULL REFERENCES runs(id),
-  seq INTEGER NOT NULL,
-  t REAL NOT NULL,
-  step INTEGER NOT NULL,
-  theta_left REAL, theta_right REAL, theta_mean REAL,
-  contact_left REAL, contact_right REAL,
-  v_t REAL, ca REAL, gamma REAL, radius REAL, pressure_bulk REAL,
-  data_json TEXT NOT NULL,
-  PRIMARY KEY (run_id, seq)
-);
-)sql";
-
-// Version 2: calibrations and fits, each linked to the runs it used.
-const char* const kSchemaV2 = R"sql(
-CREATE TABLE calibrations (
-  id INTEGER PRIMARY KEY,
-  study_id INTEGER REFERENCES studies(id),
-  kind TEXT NOT NULL,
-  result_json TEXT NOT NULL,
-  created TEXT NOT NULL
-);
-CREATE TABLE calibration_runs (
-  calibration_id INTEGER NOT NULL REFERENCES calibrations(id),
-  run_id INTEGER NOT NULL REFERENCES runs(id),
-  PRIMARY KEY (calibration_id, run_id)
-);
-CREATE TABLE fits (
-  id INTEGER PRIMARY KEY,
-  study_id INTEGER REFERENCES studies(id),
-  kind TEXT NOT NULL,
-  result_json TEXT NOT NULL,
-  created TEXT NOT NULL
-);
-CREATE TABLE fit_runs (
-  fit_id INTEGER NOT NULL REFERENCES fits(id),
-  run_id INTEGER NOT NULL REFERENCES runs(id),
-  PRIMARY KEY (fit_id, run_id)
-);
-CREATE INDEX study_runs_run ON study_runs(run_id);
-)sql";
-
-const char* const kMigrations[] = {kSchemaV1, kSchemaV2};
 
 // Sample keys with a column of their own (the rest are in data_json); a tube's
 // contact line is a height, a sessile drop's a position along the substrate.
@@ -193,7 +113,7 @@ std::string utc_now() {
 }
 
 void Store::migrate(Database& db, int target) {
-  const int n = static_cast<int>(std::size(kMigrations));
+  const int n = static_cast<int>(schema_migrations().size());
   if (target < 0 || target > n) throw DbError("no schema version " + std::to_string(target));
   // The write lock first: two processes opening a new file migrate it once.
   Transaction tx(db);
@@ -201,7 +121,7 @@ void Store::migrate(Database& db, int target) {
   if (from > n)
     throw DbError("database '" + db.path() + "' has schema version " + std::to_string(from) +
                   ", newer than this dca (" + std::to_string(n) + "): use the dca that wrote it");
-  for (int v = from; v < target; ++v) db.exec(kMigrations[v]);
+  for (int v = from; v < target; ++v) db.exec(schema_migrations()[v]);
   if (target > from) db.exec("PRAGMA user_version = " + std::to_string(target) + ";");
   tx.commit();
 }
@@ -414,72 +334,6 @@ std::vector<ResultRecord> Store::fits() {
   std::vector<ResultRecord> out;
   while (auto r = read_result("fits", "fit_runs", "fit_id", st)) out.push_back(*r);
   return out;
-}
-
-const std::vector<std::string>& Store::exportable_tables() {
-  static const std::vector<std::string> t{"studies", "runs",         "study_runs",
-                                          "samples", "calibrations", "fits"};
-  return t;
-}
-
-Table Store::table(const std::string& name, std::optional<std::int64_t> study_id) {
-  const auto& allowed = exportable_tables();
-  if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-    std::string list;
-    for (const auto& t : allowed) list += (list.empty() ? "" : ", ") + t;
-    throw DbError("--table: '" + name + "' is not a table; allowed " + list);
-  }
-  std::string sql = "SELECT * FROM " + name;
-  if (study_id) {
-    if (name == "studies")
-      sql += " WHERE id = ?1";
-    else if (name == "runs")
-      sql += " WHERE id IN (SELECT run_id FROM study_runs WHERE study_id = ?1)";
-    else if (name == "samples")
-      sql += " WHERE run_id IN (SELECT run_id FROM study_runs WHERE study_id = ?1)";
-    else
-      sql += " WHERE study_id = ?1";
-  }
-  sql += name == "samples"      ? " ORDER BY run_id, seq"
-         : name == "study_runs" ? " ORDER BY study_id, run_id"
-                                : " ORDER BY id";
-  Statement st(db_, sql);
-  if (study_id) st.bind(1, *study_id);
-  Table t;
-  bool first = true;
-  while (st.step()) {
-    auto* h = st.raw();
-    const int n = sqlite3_column_count(h);
-    if (first) {
-      for (int c = 0; c < n; ++c) t.columns.emplace_back(sqlite3_column_name(h, c));
-      first = false;
-    }
-    std::vector<Value> row(n);
-    for (int c = 0; c < n; ++c) {
-      switch (sqlite3_column_type(h, c)) {
-        case SQLITE_INTEGER:
-          row[c].kind = Value::Kind::integer;
-          row[c].i = sqlite3_column_int64(h, c);
-          break;
-        case SQLITE_FLOAT:
-          row[c].kind = Value::Kind::real;
-          row[c].d = sqlite3_column_double(h, c);
-          break;
-        case SQLITE_NULL:
-          break;
-        default:
-          row[c].kind = Value::Kind::text;
-          row[c].s = st.column_text(c);
-      }
-    }
-    t.rows.push_back(std::move(row));
-  }
-  if (first) {
-    auto* h = st.raw();
-    for (int c = 0; c < sqlite3_column_count(h); ++c)
-      t.columns.emplace_back(sqlite3_column_name(h, c));
-  }
-  return t;
 }
 
 }  // namespace dca::db
