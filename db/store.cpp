@@ -183,6 +183,13 @@ std::vector<StudyRecord> Store::studies() {
   return out;
 }
 
+std::optional<RunRecord> Store::run(std::int64_t id) {
+  Statement st(db_, std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
+  st.bind(1, id);
+  if (!st.step()) return std::nullopt;
+  return read_run(st);
+}
+
 std::optional<RunRecord> Store::find_run(const std::string& hash) {
   Statement st(db_, std::string("SELECT ") + kRunColumns + " FROM runs WHERE hash = ?");
   st.bind(1, hash);

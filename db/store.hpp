@@ -89,6 +89,7 @@ class Store {
   std::vector<StudyRecord> studies();
 
   std::optional<RunRecord> find_run(const std::string& hash);
+  std::optional<RunRecord> run(std::int64_t id);
   // Stores a finished run with its samples and links it to the study, in one
   // transaction. If another process stored the same hash meanwhile, keeps that
   // one (a run is stored exactly once) and only links it. Returns the run id.

@@ -30,16 +30,14 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
     n.ca_min = j.value("ca_min", 0.0);
     n.normalised = j.value("form", "plain") == "normalised";
     n.fit_id = rec.id;
-    if (!rec.run_ids.empty())
-      for (const auto& r : store.runs())
-        if (r.id == rec.run_ids.front()) {
-          const json s = json::parse(r.scene_json, nullptr, false);
-          n.eta = s["material"]["eta"].get<double>();
-          n.L0 = s["resolution"]["L0"].get<double>();
-          if (s["forces"].contains("interfacial_viscosity"))
-            n.area_over_L0 = s["forces"]["interfacial_viscosity"].value("area_over_L0", 1.0);
-          break;
-        }
+    // eta, L0 and the contact area of the fitted runs, for Eq. 18.
+    if (const auto r = rec.run_ids.empty() ? std::nullopt : store.run(rec.run_ids.front())) {
+      const json s = json::parse(r->scene_json, nullptr, false);
+      n.eta = s["material"]["eta"].get<double>();
+      n.L0 = s["resolution"]["L0"].get<double>();
+      if (s["forces"].contains("interfacial_viscosity"))
+        n.area_over_L0 = s["forces"]["interfacial_viscosity"].value("area_over_L0", 1.0);
+    }
     latest[n.eta_star] = n;
   }
   std::vector<FitNode> out;

@@ -88,6 +88,8 @@ TEST_CASE("Store: round trip of studies, runs, samples, calibrations and fits", 
   REQUIRE(r);
   const RunRecord want = sample_run("aaa");
   CHECK(r->id == run);
+  CHECK(s.run(run)->hash == "aaa");
+  CHECK_FALSE(s.run(run + 100));
   CHECK(r->scene_json == want.scene_json);
   CHECK(r->engine_version == want.engine_version);
   CHECK(r->git_hash == want.git_hash);
