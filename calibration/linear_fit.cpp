@@ -1,5 +1,7 @@
 #include "calibration/linear_fit.hpp"
+#include <algorithm>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -62,6 +64,16 @@ std::optional<double> monotone_inverse(const std::vector<double>& x, const std::
     if (target <= y[k])
       return x[k - 1] + (target - y[k - 1]) * (x[k] - x[k - 1]) / (y[k] - y[k - 1]);
   return x.back();
+}
+
+std::optional<double> monotone_inverse_of_points(const std::vector<double>& x,
+                                                 const std::vector<double>& y, double target) {
+  std::vector<std::size_t> idx(x.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  std::vector<double> sx, sy;
+  for (auto k : idx) sx.push_back(x[k]), sy.push_back(y[k]);
+  return monotone_inverse(sx, sy, target);
 }
 
 }  // namespace dca::calibration

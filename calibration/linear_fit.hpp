@@ -30,5 +30,8 @@ namespace dca::calibration {
 // measured calibration curve but the curve is monotone.
 std::optional<double> monotone_inverse(const std::vector<double>& x, const std::vector<double>& y,
                                        double target);
+// The same for points in any order (sorted by x first).
+std::optional<double> monotone_inverse_of_points(const std::vector<double>& x,
+                                                 const std::vector<double>& y, double target);
 
 }  // namespace dca::calibration

@@ -84,12 +84,7 @@ ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,
     const double target_cos = std::cos(*target_theta_deg * std::numbers::pi / 180.0);
     res.alpha2_for_target = res.fit.invert(target_cos);
     // cos(theta) rises with alpha2 for a wetting law, so interpolate on it.
-    std::vector<std::size_t> idx(xs.size());
-    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
-    std::vector<double> sx, sy;
-    for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
-    res.alpha2_for_target_interp = calibration::monotone_inverse(sx, sy, target_cos);
+    res.alpha2_for_target_interp = calibration::monotone_inverse_of_points(xs, ys, target_cos);
   }
   return res;
 }

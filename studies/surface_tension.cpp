@@ -79,12 +79,7 @@ SurfaceTensionResult fit_surface_tension(const std::string& scene,
   res.fit = calibration::fit_linear(xs, ys);
   if (target_gamma) {
     res.alpha1_for_target = res.fit.invert(*target_gamma);
-    std::vector<std::size_t> idx(xs.size());
-    for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return xs[a] < xs[b]; });
-    std::vector<double> sx, sy;
-    for (auto k : idx) sx.push_back(xs[k]), sy.push_back(ys[k]);
-    res.alpha1_for_target_interp = calibration::monotone_inverse(sx, sy, *target_gamma);
+    res.alpha1_for_target_interp = calibration::monotone_inverse_of_points(xs, ys, *target_gamma);
   }
   return res;
 }
