@@ -1,5 +1,4 @@
 #include "calibration/linear_fit.hpp"
-#include <algorithm>
 
 #include <algorithm>
 #include <cmath>
