@@ -155,7 +155,14 @@ int main(int argc, char** argv) {
   inv->add_option("--eta", ia.eta, "viscosity for a speed column, Pa s");
   inv->add_option("--gamma", ia.gamma, "surface tension for a speed column, N/m");
   inv->add_option("--verify", ia.verify,
-                  "sweep spec to rerun at the best eta* (through the study manager) and compare");
+                  "sweep spec over Ca: rerun at the best eta* (through the study manager) and "
+                  "compare; also the sweep that --refine simulates");
+  inv->add_option("--refine", ia.refine,
+                  "simulate up to N new eta* where the surrogate is uncertain or outside its "
+                  "data (0 .. 20; needs --verify)")
+      ->capture_default_str();
+  inv->add_option("--eta-star-max", ia.eta_star_max,
+                  "largest eta* refinement may simulate, Pa s (default: twice the largest fitted)");
   add_common(inv);
 
   std::string ex_table = "samples", ex_format = "csv", ex_study, ex_out;

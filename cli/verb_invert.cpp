@@ -1,6 +1,7 @@
 // dca invert: the eta* (or slip length) whose predicted theta_d(Ca) best
 // matches a lab curve, from the store's power-law fits (a surrogate), with an
 // optional verification study run through the study manager.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,12 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
     throw std::invalid_argument("--param: '" + a.param + "'; allowed eta_star, slip_length");
   if (a.direction != "advancing" && a.direction != "receding")
     throw std::invalid_argument("--direction: '" + a.direction + "'; allowed advancing, receding");
+  if (a.refine > 0 && a.verify.empty())
+    throw std::invalid_argument(
+        "--refine: needs --verify SPEC, the sweep over Ca that each new eta* is simulated with");
+  if (a.refine < 0 || a.refine > 20)
+    throw std::invalid_argument("--refine: " + std::to_string(a.refine) +
+                                "; allowed 0 .. 20 simulated eta*");
   if (!std::filesystem::exists(a.db))
     throw std::invalid_argument("--db: '" + a.db +
                                 "' does not exist (run dca study and dca fit first)");
@@ -54,12 +61,84 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
                                 a.direction +
                                 " power-law fit(s) at distinct eta*; the surrogate needs 2: run a "
                                 "sweep over eta* and dca fit first");
-  const auto model = [&](double ca, double e) {
-    return studies::surrogate_theta(nodes, ca, e, a.direction);
+  const double eta_hi = a.eta_star_max ? *a.eta_star_max : 2 * nodes.back().eta_star;
+  if (!(eta_hi >= nodes.back().eta_star) || !std::isfinite(eta_hi))
+    throw std::invalid_argument("--eta-star-max: must be >= the largest fitted eta* (" +
+                                std::to_string(nodes.back().eta_star) + " Pa s) and finite");
+
+  // One sweep of the --verify spec at eta* = e in the lab's direction, through
+  // the study manager (cached, stored), fitted with the stored fits' options.
+  int ran_total = 0;
+  Common quiet = c;
+  quiet.json_out = true;
+  json sweeps = json::array();
+  const auto sweep_at = [&](double e, const std::string& role,
+                            std::string& error) -> std::optional<studies::FitNode> {
+    json spec = core::read_json_file(a.verify);
+    if (!spec.is_object() || !spec.contains("vary") || !spec["vary"].is_array())
+      throw std::invalid_argument("--verify: '" + a.verify + "' is not a sweep spec with /vary");
+    json vary = json::array();
+    for (const auto& ax : spec["vary"]) {
+      const std::string p = studies::expand_param(ax.value("param", ""));
+      if (p == "forces.interfacial_viscosity.eta_star" || p == "substrate.direction" ||
+          p == "forces.interfacial_viscosity.slip_length")
+        continue;
+      vary.push_back(ax);
+    }
+    vary.push_back({{"param", "eta_star"}, {"values", {e}}});
+    vary.push_back({{"param", "direction"}, {"values", {a.direction}}});
+    spec["vary"] = vary;
+    char name[128];
+    std::snprintf(name, sizeof name, "%s_%s_%s_%.6g",
+                  spec.value("name", std::string("study")).c_str(), role.c_str(),
+                  a.direction.c_str(), e);
+    spec["name"] = name;
+    const auto vs =
+        studies::parse_study_spec(spec, std::filesystem::path(a.verify).parent_path().string(),
+                                  "--verify '" + a.verify + "'");
+    if (!c.quiet) std::fprintf(stderr, "%s: sweep at eta* = %g Pa s (%s)\n", role.c_str(), e, name);
+    const json rep = run_study_spec(vs, a.db, false, 0, quiet, false);
+    ran_total += rep["ran"].get<int>();
+    studies::TubeFitOptions fo;
+    fo.study = std::string(name);
+    // theta_s of the surrogate at e (its rate-independent limit; the nearest
+    // fitted eta* outside their range), and the stored fits' options.
+    const double ec = std::clamp(e, nodes.front().eta_star, nodes.back().eta_star);
+    fo.theta_s_advancing = fo.theta_s_receding =
+        studies::surrogate_theta(nodes, 1e-300, ec, a.direction);
+    fo.fit = nodes.front().options;
+    const auto vf = studies::fit_tube_runs(store, fo);
+    json rec = {{"role", role},      {"study", name},           {"eta_star", e},
+                {"ran", rep["ran"]}, {"reused", rep["reused"]}, {"failed", rep["failed"]}};
+    std::optional<studies::FitNode> node;
+    if (vf.size() == 1 && vf[0].error.empty()) {
+      node = studies::FitNode{e,
+                              vf[0].fit.A,
+                              vf[0].fit.B,
+                              vf[0].theta_s,
+                              vf[0].fit.ca_min,
+                              nodes.front().normalised,
+                              vf[0].fit_id};
+      node->options = fo.fit;
+      node->study = name;
+      rec.update({{"A", node->A}, {"B", node->B}, {"fit_id", node->fit_id}});
+    } else {
+      error = vf.empty() ? "no runs with an angle" : vf[0].error;
+      rec["error"] = error;
+    }
+    sweeps.push_back(rec);
+    return node;
   };
-  const auto inv =
-      calibration::invert_eta_star(use, model, nodes.front().eta_star, nodes.back().eta_star);
-  const auto& n0 = nodes.front();
+
+  studies::RefineOptions ro;
+  ro.max_simulations = a.refine;
+  ro.eta_lo = 0;
+  ro.eta_hi = eta_hi;
+  const auto ref = studies::refine_inversion(
+      use, nodes, a.direction,
+      [&](double e, std::string& err) { return sweep_at(e, "refine", err); }, ro);
+  const auto& inv = ref.inv;
+  const auto& n0 = ref.nodes.front();
   auto slip = [&](double e) {
     return core::InterfacialViscosity::slip_from_eta_star(n0.eta, n0.L0, e, n0.area_over_L0);
   };
@@ -75,77 +154,68 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
             {"points", use.size()},
             {"method", inv.method},
             {"evaluations", inv.evaluations},
-            {"simulations", 0},
             {"slip_from", {{"eta", n0.eta}, {"L0", n0.L0}, {"equation", "Bao et al. Eq. 18"}}}};
   json fits = json::array();
-  for (const auto& n : nodes)
+  for (const auto& n : ref.nodes)
     fits.push_back({{"eta_star", n.eta_star},
                     {"A", n.A},
                     {"B", n.B},
                     {"theta_s", n.theta_s},
-                    {"fit_id", n.fit_id}});
-  j["surrogate"] = {{"fits", fits}, {"eta_star_range", {n0.eta_star, nodes.back().eta_star}}};
+                    {"fit_id", n.fit_id},
+                    {"study", n.study}});
+  j["surrogate"] = {
+      {"fits", fits},
+      {"eta_star_range", {n0.eta_star, ref.nodes.back().eta_star}},
+      {"interpolation", "ln A, B, theta_s: monotone cubic (Fritsch-Carlson) in eta*"}};
+  json steps = json::array();
+  for (const auto& st : ref.steps)
+    steps.push_back({{"eta_star", st.eta_star},
+                     {"reason", st.reason},
+                     {"predicted_misfit", st.predicted_misfit},
+                     {"simulated_misfit", finite(st.simulated_misfit)},
+                     {"best_after", st.best_after},
+                     {"misfit_after", st.misfit_after}});
+  j["refinement"] = {{"max_simulations", a.refine},
+                     {"eta_star_bounds", {ro.eta_lo, ro.eta_hi}},
+                     {"steps", steps},
+                     {"stop_reason", ref.stop_reason}};
 
   if (!a.verify.empty()) {
-    // The verification: the given sweep at the best eta* and the lab's
-    // direction, through the study manager (cached, stored), then fitted.
-    json spec = core::read_json_file(a.verify);
-    if (!spec.is_object() || !spec.contains("vary"))
-      throw std::invalid_argument("--verify: '" + a.verify + "' is not a sweep spec with /vary");
-    json vary = json::array();
-    for (const auto& ax : spec["vary"]) {
-      const std::string p = studies::expand_param(ax.value("param", ""));
-      if (p == "forces.interfacial_viscosity.eta_star" || p == "substrate.direction" ||
-          p == "forces.interfacial_viscosity.slip_length")
-        continue;
-      vary.push_back(ax);
-    }
-    vary.push_back({{"param", "eta_star"}, {"values", {inv.eta_star}}});
-    vary.push_back({{"param", "direction"}, {"values", {a.direction}}});
-    spec["vary"] = vary;
-    char name[96];
-    std::snprintf(name, sizeof name, "%s_verify_%s_%.6g",
-                  spec.value("name", std::string("study")).c_str(), a.direction.c_str(),
-                  inv.eta_star);
-    spec["name"] = name;
-    const auto vs =
-        studies::parse_study_spec(spec, std::filesystem::path(a.verify).parent_path().string(),
-                                  "--verify '" + a.verify + "'");
-    Common quiet = c;
-    quiet.json_out = true;
-    const json rep = run_study_spec(vs, a.db, false, 0, quiet, false);
-    j["simulations"] = rep["ran"];
-    studies::TubeFitOptions fo;
-    fo.study = std::string(name);
-    // theta_s of the surrogate at the best eta* (its rate-independent limit).
-    fo.theta_s_advancing = fo.theta_s_receding = model(1e-12, inv.eta_star);
-    fo.fit.ca_min = nodes.front().ca_min;
-    const auto vf = studies::fit_tube_runs(store, fo);
-    json ver = {{"study", name}, {"ran", rep["ran"]}, {"reused", rep["reused"]}};
-    if (vf.size() == 1 && vf[0].error.empty()) {
-      std::vector<studies::FitNode> one{{inv.eta_star, vf[0].fit.A, vf[0].fit.B, vf[0].theta_s,
-                                         vf[0].fit.ca_min, false, vf[0].fit_id}};
-      const auto vm = [&](double ca, double e) {
-        return studies::surrogate_theta(one, ca, e, a.direction);
-      };
-      ver["misfit"] = calibration::curve_misfit(use, vm, inv.eta_star);
-      ver["A"] = vf[0].fit.A;
-      ver["B"] = vf[0].fit.B;
-      ver["fit_id"] = vf[0].fit_id;
+    // The verification: a simulated sweep at the best eta*, its own fit's
+    // misfit beside the surrogate's. Refinement that ended on a simulated
+    // eta* has it already.
+    json ver;
+    if (ref.node_at_best) {
+      ver = {{"study", ref.node_at_best->study},
+             {"eta_star", ref.node_at_best->eta_star},
+             {"misfit", ref.node_at_best_misfit},
+             {"A", ref.node_at_best->A},
+             {"B", ref.node_at_best->B},
+             {"fit_id", ref.node_at_best->fit_id},
+             {"ran", 0},
+             {"from", "a simulated eta* at the best (no new run)"}};
     } else {
-      ver["misfit"] = nullptr;
-      ver["error"] = vf.empty() ? "no runs" : vf[0].error;
+      std::string err;
+      const auto vn = sweep_at(inv.eta_star, "verify", err);
+      ver = sweeps.back();
+      ver["misfit"] = vn ? json(studies::node_misfit(use, *vn, a.direction)) : json(nullptr);
     }
     j["verification"] = ver;
   }
+  j["sweeps"] = sweeps;
+  j["simulations"] = ran_total;
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf("inversion of %s (%zu %s points) against %zu stored fits, eta* in [%g, %g] Pa s\n",
-              a.target.c_str(), use.size(), a.direction.c_str(), nodes.size(), n0.eta_star,
-              nodes.back().eta_star);
+  std::printf("inversion of %s (%zu %s points) against %zu fits, eta* in [%g, %g] Pa s\n",
+              a.target.c_str(), use.size(), a.direction.c_str(), ref.nodes.size(), n0.eta_star,
+              ref.nodes.back().eta_star);
+  for (const auto& st : ref.steps)
+    std::printf("refined at eta* = %.5g (%s): misfit %.4g simulated, %.4g predicted\n", st.eta_star,
+                st.reason.c_str(), st.simulated_misfit, st.predicted_misfit);
+  if (a.refine > 0) std::printf("refinement stopped: %s\n", ref.stop_reason.c_str());
   std::printf("eta*        = %.5g Pa s   interval [%.4g, %.4g]%s\n", inv.eta_star, inv.lo, inv.hi,
               inv.at_bound ? "   (at a bound of the stored eta*: widen the sweep)" : "");
   std::printf("slip length = %.4g m (Eq. 18 with eta = %g Pa s, L0 = %g m)\n", slip(inv.eta_star),
@@ -155,15 +225,15 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
   if (j.contains("verification")) {
     const json& v = j["verification"];
     if (v["misfit"].is_number())
-      std::printf("verification: %s, %d run(s) ran, misfit %.4g\n",
+      std::printf("verification: %s, %d run(s) ran, misfit %.4g (surrogate %.4g)\n",
                   v["study"].get<std::string>().c_str(), v["ran"].get<int>(),
-                  v["misfit"].get<double>());
+                  v["misfit"].get<double>(), inv.misfit);
     else
       std::printf("verification: %s: %s\n", v["study"].get<std::string>().c_str(),
                   v["error"].get<std::string>().c_str());
   }
-  std::printf("%d model evaluations (%s), %.1f s\n", inv.evaluations, inv.method.c_str(),
-              j["wall_s"].get<double>());
+  std::printf("%d model evaluations (%s), %d simulation(s), %.1f s\n", inv.evaluations,
+              inv.method.c_str(), ran_total, j["wall_s"].get<double>());
   return 0;
 }
 

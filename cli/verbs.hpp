@@ -49,7 +49,8 @@ int cmd_correlations(double theta_s, const std::string& range, int points, doubl
                      const Common& c);
 struct InvertArgs {
   std::string target, db, study, param = "eta_star", direction = "advancing", verify;
-  std::optional<double> eta, gamma;
+  std::optional<double> eta, gamma, eta_star_max;
+  int refine = 0;
 };
 int cmd_invert(const InvertArgs& a, const Common& c);
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -11,6 +12,14 @@
 using nlohmann::json;
 
 namespace dca::studies {
+
+namespace {
+
+double number_or(const json& j, const char* key, double fallback) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+}
+
+}  // namespace
 
 std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direction,
                                      const std::optional<std::string>& study) {
@@ -27,8 +36,15 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
     n.A = j["A"].get<double>();
     n.B = j["B"].get<double>();
     n.theta_s = j["theta_s"].get<double>();
-    n.ca_min = j.value("ca_min", 0.0);
+    n.ca_min = number_or(j, "ca_min", 0.0);
     n.normalised = j.value("form", "plain") == "normalised";
+    n.options.form = n.normalised ? calibration::FitForm::normalised : calibration::FitForm::plain;
+    n.options.space = j.value("space", "linear") == "log" ? calibration::FitSpace::log
+                                                          : calibration::FitSpace::linear;
+    n.options.ca_min = n.ca_min;
+    n.options.sigma_floor = number_or(j, "sigma_floor", 0.0);
+    n.options.huber = number_or(j, "huber", 0.0);  // null: no robust loss
+    n.study = j.value("study", "");
     n.fit_id = rec.id;
     // eta, L0 and the contact area of the fitted runs, for Eq. 18.
     if (const auto r = rec.run_ids.empty() ? std::nullopt : store.run(rec.run_ids.front())) {
@@ -45,6 +61,47 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
   return out;
 }
 
+namespace {
+
+// Monotone piecewise-cubic Hermite interpolation (Fritsch & Carlson 1980,
+// SIAM J. Numer. Anal. 17:238, with the three-point end slopes of Fritsch &
+// Butland) of v(node) in eta*, on the interval [k, k + 1] at fraction f.
+// Linear between two nodes. Smooth across nodes, so the misfit has no kink,
+// and no false minimum, on a simulated eta*; monotone, so a noisy fit does not
+// make it overshoot.
+template <class V>
+double pchip(const std::vector<FitNode>& n, std::size_t k, double f, V v) {
+  if (n.size() < 2) return v(n[0]);
+  const std::size_t m = n.size() - 1;  // intervals
+  auto h = [&](std::size_t i) { return n[i + 1].eta_star - n[i].eta_star; };
+  auto del = [&](std::size_t i) { return (v(n[i + 1]) - v(n[i])) / h(i); };
+  auto slope = [&](std::size_t i) {
+    if (m == 1) return del(0);
+    if (i == 0 || i == m) {
+      // One-sided three-point slope, kept monotone.
+      const std::size_t j = i == 0 ? 0 : m - 1, o = i == 0 ? 1 : m - 2;
+      const double h0 = h(j), h1 = h(o), d0 = del(j), d1 = del(o);
+      double d = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+      if (d * d0 <= 0)
+        d = 0;
+      else if (d0 * d1 <= 0 && std::abs(d) > 3 * std::abs(d0))
+        d = 3 * d0;
+      return d;
+    }
+    const double d0 = del(i - 1), d1 = del(i);
+    if (d0 * d1 <= 0) return 0.0;
+    const double w1 = 2 * h(i) + h(i - 1), w2 = h(i) + 2 * h(i - 1);
+    return (w1 + w2) / (w1 / d0 + w2 / d1);
+  };
+  const double y0 = v(n[k]), y1 = v(n[k + 1]), hk = h(k);
+  const double d0 = slope(k) * hk, d1 = slope(k + 1) * hk;
+  const double f2 = f * f, f3 = f2 * f;
+  return (2 * f3 - 3 * f2 + 1) * y0 + (f3 - 2 * f2 + f) * d0 + (-2 * f3 + 3 * f2) * y1 +
+         (f3 - f2) * d1;
+}
+
+}  // namespace
+
 double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double eta_star,
                        const std::string& direction) {
   if (nodes.empty() || eta_star < nodes.front().eta_star - 1e-15 ||
@@ -56,9 +113,9 @@ double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double eta_
   const FitNode& b = nodes.size() > 1 ? nodes[k + 1] : nodes[k];
   const double f =
       b.eta_star > a.eta_star ? (eta_star - a.eta_star) / (b.eta_star - a.eta_star) : 0;
-  const double lnA = (1 - f) * std::log(a.A) + f * std::log(b.A);
-  const double B = (1 - f) * a.B + f * b.B;
-  const double ts = (1 - f) * a.theta_s + f * b.theta_s;
+  const double lnA = pchip(nodes, k, f, [](const FitNode& n) { return std::log(n.A); });
+  const double B = pchip(nodes, k, f, [](const FitNode& n) { return n.B; });
+  const double ts = pchip(nodes, k, f, [](const FitNode& n) { return n.theta_s; });
   const double ca_min = (1 - f) * a.ca_min + f * b.ca_min;
   constexpr double kDeg = std::numbers::pi / 180.0;
   if (ca < ca_min) return ts;
@@ -67,6 +124,147 @@ double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double eta_
   if (a.normalised) y *= 1 + cs;
   const double c = direction == "receding" ? cs + y : cs - y;
   return c >= -1 && c <= 1 ? std::acos(c) / kDeg : std::nan("");
+}
+
+calibration::InversionResult invert_surrogate(const std::vector<calibration::LabPoint>& lab,
+                                              const std::vector<FitNode>& nodes,
+                                              const std::string& direction) {
+  const auto model = [&](double ca, double e) { return surrogate_theta(nodes, ca, e, direction); };
+  return calibration::invert_eta_star(lab, model, nodes.front().eta_star, nodes.back().eta_star);
+}
+
+double node_misfit(const std::vector<calibration::LabPoint>& lab, const FitNode& node,
+                   const std::string& direction) {
+  const std::vector<FitNode> one{node};
+  const auto model = [&](double ca, double e) { return surrogate_theta(one, ca, e, direction); };
+  return calibration::curve_misfit(lab, model, node.eta_star);
+}
+
+namespace {
+
+template <class... T>
+std::string fmt(const char* f, T... v) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, v...);
+  return buf;
+}
+
+}  // namespace
+
+RefinedInversion refine_inversion(const std::vector<calibration::LabPoint>& lab,
+                                  std::vector<FitNode> nodes, const std::string& direction,
+                                  const SimulateAt& simulate, const RefineOptions& opt) {
+  if (nodes.size() < 2)
+    throw std::invalid_argument("refinement needs at least 2 fitted eta* to start from");
+  std::sort(nodes.begin(), nodes.end(),
+            [](const FitNode& a, const FitNode& b) { return a.eta_star < b.eta_star; });
+  if (!(opt.eta_lo >= 0 && opt.eta_lo <= nodes.front().eta_star &&
+        opt.eta_hi >= nodes.back().eta_star && std::isfinite(opt.eta_hi)))
+    throw std::invalid_argument(
+        fmt("eta* bounds: the allowed range must contain the fitted eta* [%g, %g] Pa s",
+            nodes.front().eta_star, nodes.back().eta_star));
+  if (opt.max_simulations < 0) throw std::invalid_argument("refinement cap must be >= 0");
+  const double range = opt.eta_hi - opt.eta_lo;
+  // "At" an eta*: within eta_rel_tol of it, and never finer than 1e-4 of the range.
+  const auto tol_at = [&](double e) { return std::max(opt.eta_rel_tol * e, 1e-4 * range); };
+  RefinedInversion out;
+  out.inv = invert_surrogate(lab, nodes, direction);
+  out.stop_reason = "the cap of " + std::to_string(opt.max_simulations) + " simulations";
+  while (static_cast<int>(out.steps.size()) < opt.max_simulations) {
+    const double lo_n = nodes.front().eta_star, hi_n = nodes.back().eta_star;
+    const double span = hi_n - lo_n, best = out.inv.eta_star, tol = tol_at(best);
+    RefineStep st;
+    bool extend = false;
+    // Outside the data: the interval (or the best) reaches the lowest or the
+    // highest simulated eta*, and the allowed range goes on beyond it, so the
+    // lab curve does not exclude what no simulation has seen.
+    const bool open_lo = out.inv.lo - lo_n <= tol && lo_n - opt.eta_lo > tol;
+    const bool open_hi = hi_n - out.inv.hi <= tol && opt.eta_hi - hi_n > tol;
+    if (open_lo && (!open_hi || best - lo_n <= hi_n - best)) {
+      st.eta_star = std::max(opt.eta_lo, lo_n - span);
+      st.reason =
+          fmt("outside the data: the interval reaches the lowest simulated eta* (%g)", lo_n);
+      extend = true;
+    } else if (open_hi) {
+      // At least double eta*: the effect of eta* is slow, small steps waste runs.
+      st.eta_star = std::min(opt.eta_hi, hi_n + std::max(span, hi_n - opt.eta_lo));
+      st.reason =
+          fmt("outside the data: the interval reaches the highest simulated eta* (%g)", hi_n);
+      extend = true;
+    } else {
+      // The simulated eta* either side of the best: the surrogate is
+      // uncertain across that bracket, unless one of them is as close to the
+      // best as the lab curve can tell apart.
+      std::size_t k = 0;
+      while (k + 2 < nodes.size() && best > nodes[k + 1].eta_star) ++k;
+      const double a = nodes[k].eta_star, b = nodes[k + 1].eta_star;
+      const double limit = std::max(tol, opt.interval_fraction * 0.5 * (out.inv.hi - out.inv.lo));
+      if (std::min(best - a, b - best) <= limit) {
+        out.stop_reason =
+            fmt("resolved: the simulated eta* = %g is within %g Pa s of the best (the larger of %g "
+                "of eta* and %g of the interval's half-width)",
+                best - a <= b - best ? a : b, limit, opt.eta_rel_tol, opt.interval_fraction);
+        break;
+      }
+      st.eta_star = best;
+      st.reason = fmt("uncertain: the best eta* lies between the simulated %g and %g", a, b);
+    }
+    {
+      const std::vector<FitNode>& n = nodes;
+      const auto model = [&](double ca, double e) { return surrogate_theta(n, ca, e, direction); };
+      // Outside the nodes the surrogate has no prediction; the misfit at the
+      // nearest node stands in for it.
+      st.predicted_misfit = calibration::curve_misfit(
+          lab, model, std::clamp(st.eta_star, nodes.front().eta_star, nodes.back().eta_star));
+    }
+    std::string err;
+    const auto node = simulate(st.eta_star, err);
+    if (!node) {
+      st.simulated_misfit = std::nan("");
+      st.best_after = out.inv.eta_star;
+      st.misfit_after = out.inv.misfit;
+      out.steps.push_back(st);
+      out.stop_reason = fmt("the simulation at eta* = %g failed: ", st.eta_star) + err;
+      break;
+    }
+    FitNode nn = *node;
+    nn.eta_star = st.eta_star;
+    st.simulated_misfit = node_misfit(lab, nn, direction);
+    auto at = std::find_if(nodes.begin(), nodes.end(), [&](const FitNode& x) {
+      return std::abs(x.eta_star - nn.eta_star) <= 1e-12 * std::max(1.0, range);
+    });
+    if (at != nodes.end())
+      *at = nn;
+    else
+      nodes.insert(std::upper_bound(
+                       nodes.begin(), nodes.end(), nn,
+                       [](const FitNode& x, const FitNode& y) { return x.eta_star < y.eta_star; }),
+                   nn);
+    out.inv = invert_surrogate(lab, nodes, direction);
+    st.best_after = out.inv.eta_star;
+    st.misfit_after = out.inv.misfit;
+    out.steps.push_back(st);
+    const double dm = std::abs(st.simulated_misfit - st.predicted_misfit);
+    const double moved = std::abs(st.best_after - st.eta_star);
+    const double tol_after = tol_at(st.best_after);
+    if (!extend &&
+        dm <= opt.misfit_rel_tol * std::max(st.predicted_misfit, st.simulated_misfit) +
+                  1.0 / lab.size() &&
+        moved <= std::max(tol_after, opt.interval_fraction * 0.5 * (out.inv.hi - out.inv.lo))) {
+      out.stop_reason = fmt("confirmed: the simulated misfit %.4g agrees with the surrogate's %.4g",
+                            st.simulated_misfit, st.predicted_misfit);
+      break;
+    }
+  }
+  double nearest = tol_at(out.inv.eta_star);
+  for (const auto& n : nodes)
+    if (std::abs(n.eta_star - out.inv.eta_star) <= nearest) {
+      nearest = std::abs(n.eta_star - out.inv.eta_star);
+      out.node_at_best = n;
+      out.node_at_best_misfit = node_misfit(lab, n, direction);
+    }
+  out.nodes = std::move(nodes);
+  return out;
 }
 
 }  // namespace dca::studies

@@ -1,17 +1,23 @@
 // Inversion for eta* (or the slip length) from a lab curve, with a surrogate
 // built from the power-law fits stored in the store (dca fit): ln A, B and
-// theta_s interpolated linearly in eta* between the fitted eta*, theta_d =
+// theta_s interpolated in eta* between the fitted eta* (linearly between two,
+// monotone cubic through more), theta_d =
 // theta_s below each fit's Ca threshold (rate-independent), and
 // cos theta_d = cos theta_s -+ A Ca^B above it (advancing / receding). The
 // search stays inside the fitted eta* range; calibration/inversion does the
-// optimisation.
+// optimisation. refine_inversion adds simulated eta* to the surrogate where
+// it is uncertain (the best eta* lies between two simulated ones) or outside
+// its data (the best eta* sits on the highest or lowest simulated one, inside
+// the allowed bounds), until a simulation confirms the surrogate's prediction.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "calibration/inversion.hpp"
+#include "calibration/power_law_fit.hpp"
 #include "db/store.hpp"
 
 namespace dca::studies {
@@ -21,6 +27,8 @@ struct FitNode {
   bool normalised = false;
   std::int64_t fit_id = 0;
   double eta = 0, L0 = 0, area_over_L0 = 1;  // of the fitted runs, for Eq. 18
+  calibration::PowerLawOptions options{};    // the fit's, so new fits can match it
+  std::string study{};                       // the study the fit was made from
 };
 
 // The latest stored fit per eta* for a direction (of one study when given).
@@ -29,5 +37,56 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
 // theta_d (deg) of the surrogate; NaN outside the nodes' eta* range.
 double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double eta_star,
                        const std::string& direction);
+// The surrogate's inversion over its nodes' eta* range.
+calibration::InversionResult invert_surrogate(const std::vector<calibration::LabPoint>& lab,
+                                              const std::vector<FitNode>& nodes,
+                                              const std::string& direction);
+// The misfit of one node's curve (a simulated eta*) against the lab curve.
+double node_misfit(const std::vector<calibration::LabPoint>& lab, const FitNode& node,
+                   const std::string& direction);
+
+// Runs the sweep at one eta* and fits it: the node, or nullopt with `error` set.
+using SimulateAt = std::function<std::optional<FitNode>(double eta_star, std::string& error)>;
+
+struct RefineOptions {
+  int max_simulations = 4;        // the cap: new eta* simulated at most
+  double eta_lo = 0, eta_hi = 0;  // allowed eta* (Pa s); outside the nodes' range is extrapolation
+  // Stop when the surrogate's misfit predicted at the simulated eta* agrees
+  // with the simulation's own misfit to this fraction, or to a chi^2 of 1
+  // over the lab points (the surrogate is right where it matters) ...
+  double misfit_rel_tol = 0.05;
+  // ... or when a simulated eta* lies within this fraction of the best eta*
+  // (never finer than 1e-4 of the allowed range) ...
+  double eta_rel_tol = 0.01;
+  // ... or within this fraction of the statistical interval's half-width, so
+  // that what interpolation may still be wrong by is small beside what the
+  // lab data cannot tell apart.
+  double interval_fraction = 0.25;
+};
+
+struct RefineStep {
+  double eta_star = 0;
+  std::string reason;           // "between simulated eta* a and b" / "outside the data ..."
+  double predicted_misfit = 0;  // the surrogate's, at eta_star, before the simulation
+  double simulated_misfit = 0;  // the new node's own (NaN when the simulation failed)
+  double best_after = 0, misfit_after = 0;
+};
+
+struct RefinedInversion {
+  calibration::InversionResult inv;  // over the final nodes
+  std::vector<FitNode> nodes;        // sorted by eta*, the new ones included
+  std::vector<RefineStep> steps;
+  std::string stop_reason;
+  // The simulated node at the best eta* (within the tolerance) and its
+  // misfit: the verification, when refinement ended on one.
+  std::optional<FitNode> node_at_best;
+  double node_at_best_misfit = 0;
+};
+
+// Throws std::invalid_argument for fewer than 2 nodes or bounds that do not
+// contain the nodes.
+RefinedInversion refine_inversion(const std::vector<calibration::LabPoint>& lab,
+                                  std::vector<FitNode> nodes, const std::string& direction,
+                                  const SimulateAt& simulate, const RefineOptions& opt);
 
 }  // namespace dca::studies

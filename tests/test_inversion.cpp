@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
 
 #include "calibration/correlations.hpp"
 #include "calibration/inversion.hpp"
@@ -111,4 +113,175 @@ TEST_CASE("Inversion: a lab curve from the Bracke correlation inverts on a Brack
     lab.push_back({ca, bracke_1989(ca, 69.53), 0, "advancing"});
   }
   CHECK(invert_eta_star(lab, model, 0, 0.01).eta_star == Approx(0.005).epsilon(1e-3));
+}
+
+namespace {
+// The refinement's stand-in for a simulated sweep at one eta*: a power law
+// whose ln A is not linear in eta* (A = 0.5 + 400 eta*), so a surrogate that
+// interpolates ln A between far-apart eta* is wrong in between.
+dca::studies::FitNode simulated_node(double e) {
+  return {e, 0.5 + 400 * e, 0.5 + 20 * e, 69.53, 1e-4};
+}
+double truth_theta(double ca, double e) {
+  return dca::studies::surrogate_theta({simulated_node(e)}, ca, e, "advancing");
+}
+std::vector<LabPoint> truth_lab(double e) {
+  std::vector<LabPoint> lab;
+  for (int k = 0; k < 10; ++k) {
+    const double ca = 2e-4 * std::pow(500, k / 9.0);
+    lab.push_back({ca, truth_theta(ca, e), 0.5, "advancing"});
+  }
+  return lab;
+}
+int g_simulations = 0;
+std::optional<dca::studies::FitNode> simulate(double e, std::string&) {
+  ++g_simulations;
+  return simulated_node(e);
+}
+}  // namespace
+
+TEST_CASE("Refinement: simulations where the surrogate is uncertain recover eta* to 1 %",
+          "[inversion]") {
+  using namespace dca::studies;
+  for (double truth : {0.0025, 0.004, 0.0071}) {
+    const auto lab = truth_lab(truth);
+    const std::vector<FitNode> start{simulated_node(0), simulated_node(0.01)};
+    // The two-node surrogate alone misses by far more than 1 %.
+    const auto coarse = invert_surrogate(lab, start, "advancing");
+    CHECK(std::abs(coarse.eta_star - truth) > 0.1 * truth);
+    g_simulations = 0;
+    RefineOptions opt;
+    opt.max_simulations = 8;
+    opt.eta_lo = 0;
+    opt.eta_hi = 0.01;
+    const auto r = refine_inversion(lab, start, "advancing", simulate, opt);
+    INFO("truth " << truth << ": " << r.steps.size() << " simulations, " << r.stop_reason);
+    CHECK(r.inv.eta_star == Approx(truth).epsilon(0.01));
+    CHECK(g_simulations == static_cast<int>(r.steps.size()));
+    // Measured: 4 simulations each (the surrogate is smooth across nodes, so
+    // each step lands close to the answer).
+    CHECK(r.steps.size() >= 1);
+    CHECK(r.steps.size() <= 5);
+    CHECK(r.steps.front().reason.find("uncertain") == 0);
+    CHECK(r.nodes.size() == 2 + r.steps.size());
+    CHECK_THAT(r.stop_reason, !Catch::Contains("cap"));
+    // The verification is a simulated node at the answer, and it fits.
+    REQUIRE(r.node_at_best);
+    CHECK(r.node_at_best_misfit < 0.05);
+  }
+}
+
+TEST_CASE("Refinement: a best eta* on the edge of the data extends the sweep", "[inversion]") {
+  using namespace dca::studies;
+  const auto lab = truth_lab(0.006);
+  const std::vector<FitNode> start{simulated_node(0.001), simulated_node(0.002)};
+  CHECK(invert_surrogate(lab, start, "advancing").at_bound);
+  RefineOptions opt;
+  opt.max_simulations = 8;
+  opt.eta_lo = 0;
+  opt.eta_hi = 0.01;
+  const auto r = refine_inversion(lab, start, "advancing", simulate, opt);
+  INFO(r.stop_reason);
+  REQUIRE(r.steps.size() >= 2);
+  CHECK(r.steps[0].reason.find("outside the data") == 0);
+  CHECK(r.steps[0].eta_star == Approx(0.004));  // eta* at least doubles
+  CHECK(r.inv.eta_star == Approx(0.006).epsilon(0.01));
+  // Below the lowest simulated eta*, down to the allowed bound.
+  const auto low =
+      refine_inversion(truth_lab(0.0005), {simulated_node(0.002), simulated_node(0.004)},
+                       "advancing", simulate, opt);
+  CHECK(low.steps[0].eta_star == Approx(0.0));
+  CHECK(low.inv.eta_star == Approx(0.0005).epsilon(0.01));
+}
+
+TEST_CASE("Refinement: an exact surrogate is confirmed by one simulation", "[inversion]") {
+  using namespace dca::studies;
+  // ln A and B linear in eta*: the interpolation is exact, the first
+  // simulation at the best eta* agrees with the prediction.
+  auto node = [](double e) {
+    return FitNode{e, 0.5 * std::exp(220 * e), 0.5 + 20 * e, 69.53, 1e-4};
+  };
+  std::vector<LabPoint> lab;
+  for (int k = 0; k < 10; ++k) {
+    const double ca = 2e-4 * std::pow(500, k / 9.0);
+    lab.push_back({ca, surrogate_theta({node(0.0042)}, ca, 0.0042, "advancing"), 0.5, ""});
+  }
+  int n = 0;
+  const SimulateAt sim = [&](double e, std::string&) {
+    ++n;
+    return std::optional<FitNode>(node(e));
+  };
+  RefineOptions opt;
+  opt.eta_hi = 0.01;
+  const auto r = refine_inversion(lab, {node(0), node(0.01)}, "advancing", sim, opt);
+  CHECK(n == 1);
+  CHECK_THAT(r.stop_reason, Catch::Contains("confirmed"));
+  CHECK(r.inv.eta_star == Approx(0.0042).epsilon(1e-3));
+  CHECK(r.steps[0].simulated_misfit < 1e-6);
+}
+
+TEST_CASE("Refinement: the cap, a failed simulation and bad bounds", "[inversion]") {
+  using namespace dca::studies;
+  const auto lab = truth_lab(0.004);
+  const std::vector<FitNode> start{simulated_node(0), simulated_node(0.01)};
+  RefineOptions opt;
+  opt.eta_hi = 0.01;
+  opt.max_simulations = 1;
+  const auto capped = refine_inversion(lab, start, "advancing", simulate, opt);
+  CHECK(capped.steps.size() == 1);
+  CHECK_THAT(capped.stop_reason, Catch::Contains("cap of 1"));
+  opt.max_simulations = 0;
+  const auto none = refine_inversion(lab, start, "advancing", simulate, opt);
+  CHECK(none.steps.empty());
+  CHECK(none.inv.eta_star == Approx(invert_surrogate(lab, start, "advancing").eta_star));
+  opt.max_simulations = 4;
+  const SimulateAt fails = [](double, std::string& err) {
+    err = "run 3 unstable";
+    return std::optional<FitNode>();
+  };
+  const auto failed = refine_inversion(lab, start, "advancing", fails, opt);
+  REQUIRE(failed.steps.size() == 1);
+  CHECK(std::isnan(failed.steps[0].simulated_misfit));
+  CHECK_THAT(failed.stop_reason, Catch::Contains("failed: run 3 unstable"));
+  CHECK(failed.nodes.size() == 2);
+  opt.eta_hi = 0.005;  // does not contain the fitted 0.01
+  CHECK_THROWS_WITH(refine_inversion(lab, start, "advancing", simulate, opt),
+                    Catch::Contains("must contain the fitted eta*"));
+  CHECK_THROWS(refine_inversion(lab, {start[0]}, "advancing", simulate, opt));
+}
+
+TEST_CASE("Surrogate: through three or more fits it is smooth, monotone and exact at the nodes",
+          "[inversion]") {
+  using dca::studies::FitNode;
+  using dca::studies::surrogate_theta;
+  std::vector<FitNode> nodes;
+  for (double e : {0.0, 0.002, 0.003, 0.009}) nodes.push_back(simulated_node(e));
+  const double ca = 1e-2;
+  for (const auto& n : nodes)
+    CHECK(surrogate_theta(nodes, ca, n.eta_star, "advancing") ==
+          Approx(truth_theta(ca, n.eta_star)).epsilon(1e-12));
+  // With B fixed, theta_d follows ln A alone, which rises from node to node:
+  // the interpolation rises everywhere between (monotone, no overshoot).
+  std::vector<FitNode> a_only = nodes;
+  for (auto& n : a_only) n.B = 0.5;
+  double prev = surrogate_theta(a_only, ca, 0, "advancing");
+  for (int k = 1; k <= 900; ++k) {
+    const double th = surrogate_theta(a_only, ca, k * 1e-5, "advancing");
+    CHECK(th > prev);
+    prev = th;
+  }
+  // No jump in slope at a node (the misfit has no kink there).
+  for (double e : {0.002, 0.003}) {
+    const double d = 1e-7;
+    const double left = surrogate_theta(nodes, ca, e, "advancing") -
+                        surrogate_theta(nodes, ca, e - d, "advancing");
+    const double right = surrogate_theta(nodes, ca, e + d, "advancing") -
+                         surrogate_theta(nodes, ca, e, "advancing");
+    CHECK(right == Approx(left).epsilon(1e-3));
+  }
+  // Between far-apart nodes it is closer to the truth than linear interpolation.
+  const std::vector<FitNode> two{nodes[0], nodes[3]};
+  const double e = 0.006, want = truth_theta(ca, e);
+  CHECK(std::abs(surrogate_theta(nodes, ca, e, "advancing") - want) <
+        std::abs(surrogate_theta(two, ca, e, "advancing") - want));
 }
