@@ -205,6 +205,54 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
   j["sweeps"] = sweeps;
   j["simulations"] = ran_total;
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Stored in the fits table (kind "inversion") with what a report draws:
+  // the lab points, the surrogate's curve at the best eta* and the misfit
+  // profile over the fitted range; linked to the runs of the fits it used.
+  {
+    json rec_j = j;
+    rec_j["target"] = a.target;
+    if (study) rec_j["study"] = *study;
+    json labj = json::array();
+    double ca_lo = use.front().ca, ca_hi = use.front().ca;
+    for (const auto& p : use) {
+      labj.push_back({{"ca", p.ca}, {"theta_d", p.theta_d}, {"sigma", p.sigma}});
+      ca_lo = std::min(ca_lo, p.ca);
+      ca_hi = std::max(ca_hi, p.ca);
+    }
+    rec_j["lab"] = labj;
+    const auto final_model = [&](double ca, double e) {
+      return studies::surrogate_theta(ref.nodes, ca, e, a.direction);
+    };
+    json cca = json::array(), cth = json::array();
+    for (int k = 0; k < 60; ++k) {
+      const double ca = ca_hi > ca_lo ? ca_lo * std::pow(ca_hi / ca_lo, k / 59.0) : ca_lo;
+      cca.push_back(ca);
+      cth.push_back(finite(final_model(ca, inv.eta_star)));
+    }
+    rec_j["curve"] = {{"ca", cca}, {"theta_d", cth}};
+    json pe = json::array(), pm = json::array();
+    const double e0 = ref.nodes.front().eta_star, e1 = ref.nodes.back().eta_star;
+    for (int k = 0; k < 81; ++k) {
+      const double e = e0 + (e1 - e0) * k / 80.0;
+      pe.push_back(e);
+      pm.push_back(finite(calibration::curve_misfit(use, final_model, e)));
+    }
+    rec_j["profile"] = {{"eta_star", pe}, {"misfit", pm}};
+    db::ResultRecord rec;
+    rec.kind = "inversion";
+    if (study)
+      if (const auto s = store.study(*study)) rec.study_id = s->id;
+    rec.result_json = rec_j.dump();
+    std::vector<std::int64_t> node_ids;
+    for (const auto& n : ref.nodes) node_ids.push_back(n.fit_id);
+    for (const auto& f : store.fits())
+      if (std::find(node_ids.begin(), node_ids.end(), f.id) != node_ids.end())
+        rec.run_ids.insert(rec.run_ids.end(), f.run_ids.begin(), f.run_ids.end());
+    std::sort(rec.run_ids.begin(), rec.run_ids.end());
+    rec.run_ids.erase(std::unique(rec.run_ids.begin(), rec.run_ids.end()), rec.run_ids.end());
+    j["fit_id"] = store.store_fit(rec);
+  }
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";
     return 0;

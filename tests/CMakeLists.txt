@@ -62,6 +62,17 @@ add_test(NAME "CLI: dca invert names the line and column of a bad lab file"
 set_tests_properties("CLI: dca invert names the line and column of a bad lab file" PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_lab.csv:3: column theta_d: 'not-a-number' is not a finite number"
   DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
+add_test(NAME "CLI: dca invert --refine needs the sweep to simulate"
+         COMMAND dca invert --target ${PROJECT_SOURCE_DIR}/studies/examples/jiang_advancing.csv
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --refine 2)
+set_tests_properties("CLI: dca invert --refine needs the sweep to simulate" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--refine: needs --verify SPEC")
+add_test(NAME "CLI: dca invert --refine names its allowed range"
+         COMMAND dca invert --target ${PROJECT_SOURCE_DIR}/studies/examples/jiang_advancing.csv
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --refine 50
+                 --verify ${PROJECT_SOURCE_DIR}/studies/presets/fig6_quick.json)
+set_tests_properties("CLI: dca invert --refine names its allowed range" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--refine: 50; allowed 0 .. 20")
 add_test(NAME "CLI: dca fit says when a store holds no tube runs"
          COMMAND dca fit --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db)
 set_tests_properties("CLI: dca fit says when a store holds no tube runs" PROPERTIES
