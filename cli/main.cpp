@@ -175,6 +175,13 @@ int main(int argc, char** argv) {
   exp->add_option("--out", ex_out, "write to this file instead of stdout");
   add_common(exp);
 
+  std::string rep_out = "report";
+  auto* rep = app.add_subcommand(
+      "report", "figures and tables of a store as a static HTML page (matplotlib)");
+  rep->add_option("--db", db_path, "SQLite store")->required();
+  rep->add_option("--out", rep_out, "folder for index.html and figures/")->capture_default_str();
+  add_common(rep);
+
   std::string fp_scene;
   auto* fpc = app.add_subcommand("force-profile",
                                  "tabulate a scene's pair force F(r) and its mean-field values");
@@ -232,6 +239,7 @@ int main(int argc, char** argv) {
     if (*fit) return dca::cli::cmd_fit(fa, c);
     if (*corr) return dca::cli::cmd_correlations(corr_theta, corr_range, corr_points, cox_ln, c);
     if (*exp) return dca::cli::cmd_export(db_path, ex_table, ex_format, ex_study, ex_out, c);
+    if (*rep) return dca::cli::cmd_report(db_path, rep_out, c);
     if (*bench) return dca::cli::cmd_bench(bo, c);
     if (*st) {
       if (st_scene.empty())

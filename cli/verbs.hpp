@@ -53,6 +53,7 @@ struct InvertArgs {
   int refine = 0;
 };
 int cmd_invert(const InvertArgs& a, const Common& c);
+int cmd_report(const std::string& db_path, const std::string& out_dir, const Common& c);
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,
                const std::string& study, const std::string& out, const Common& c);
 

@@ -82,10 +82,23 @@ CREATE TABLE fit_runs (
 CREATE INDEX study_runs_run ON study_runs(run_id);
 )sql";
 
+// Version 3: each run's final particle state, for figures (x, y float32 and
+// phase uint8, little-endian arrays of n).
+const char* const kSchemaV3 = R"sql(
+CREATE TABLE snapshots (
+  run_id INTEGER PRIMARY KEY REFERENCES runs(id),
+  t REAL NOT NULL,
+  n INTEGER NOT NULL,
+  x BLOB NOT NULL,
+  y BLOB NOT NULL,
+  phase BLOB NOT NULL
+);
+)sql";
+
 }  // namespace
 
 const std::vector<const char*>& schema_migrations() {
-  static const std::vector<const char*> m{kSchemaV1, kSchemaV2};
+  static const std::vector<const char*> m{kSchemaV1, kSchemaV2, kSchemaV3};
   return m;
 }
 

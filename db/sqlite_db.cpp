@@ -94,6 +94,13 @@ Statement& Statement::bind(int k, const std::string& v) {
     db_.fail("bind");
   return *this;
 }
+Statement& Statement::bind_blob(int k, const void* data, std::size_t bytes) {
+  // A zero-length blob must not bind as NULL (the columns are NOT NULL).
+  static const char empty = 0;
+  if (sqlite3_bind_blob64(st_, k, bytes ? data : &empty, bytes, SQLITE_TRANSIENT) != SQLITE_OK)
+    db_.fail("bind");
+  return *this;
+}
 Statement& Statement::bind_null(int k) {
   if (sqlite3_bind_null(st_, k) != SQLITE_OK) db_.fail("bind");
   return *this;
@@ -123,6 +130,11 @@ double Statement::column_double(int col) const {
 }
 std::int64_t Statement::column_int(int col) const {
   return sqlite3_column_int64(st_, col);
+}
+std::string Statement::column_blob(int col) const {
+  const void* b = sqlite3_column_blob(st_, col);
+  const int n = sqlite3_column_bytes(st_, col);
+  return b ? std::string(static_cast<const char*>(b), static_cast<std::size_t>(n)) : std::string();
 }
 std::string Statement::column_text(int col) const {
   const unsigned char* t = sqlite3_column_text(st_, col);

@@ -35,6 +35,7 @@ class Statement {
   Statement& bind(int k, const std::string& v);
   Statement& bind(int k, const char* v) { return bind(k, std::string(v)); }
   Statement& bind_null(int k);
+  Statement& bind_blob(int k, const void* data, std::size_t bytes);
   Statement& bind(int k, const std::optional<double>& v) { return v ? bind(k, *v) : bind_null(k); }
   // True while a row is available; false when done.
   bool step();
@@ -46,6 +47,7 @@ class Statement {
   double column_double(int col) const;  // NULL reads as NaN
   std::int64_t column_int(int col) const;
   std::string column_text(int col) const;
+  std::string column_blob(int col) const;  // the bytes, as a string
   sqlite3_stmt* raw() { return st_; }
 
  private:

@@ -4,9 +4,11 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <set>
 
@@ -198,7 +200,8 @@ std::optional<RunRecord> Store::find_run(const std::string& hash) {
 }
 
 std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord>& samples,
-                              std::optional<std::int64_t> study_id, const std::string& point_json) {
+                              std::optional<std::int64_t> study_id, const std::string& point_json,
+                              const SnapshotRecord* snapshot) {
   Transaction tx(db_);
   std::int64_t id = 0;
   {
@@ -240,6 +243,21 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
       si.bind(k++, values_json(smp.values));
       si.run();
     }
+    if (snapshot) {
+      const std::size_t n = snapshot->x.size();
+      if (snapshot->y.size() != n || snapshot->phase.size() != n)
+        throw DbError("snapshot of run '" + r.hash.substr(0, 12) +
+                      "': x, y, phase differ in length");
+      static_assert(std::endian::native == std::endian::little,
+                    "snapshots are stored little-endian");
+      Statement sn(db_,
+                   "INSERT INTO snapshots (run_id, t, n, x, y, phase) VALUES (?, ?, ?, ?, ?, ?)");
+      sn.bind(1, id).bind(2, snapshot->t).bind(3, static_cast<std::int64_t>(n));
+      sn.bind_blob(4, snapshot->x.data(), n * sizeof(float));
+      sn.bind_blob(5, snapshot->y.data(), n * sizeof(float));
+      sn.bind_blob(6, snapshot->phase.data(), n);
+      sn.run();
+    }
   }
   if (study_id) {
     Statement link(
@@ -252,6 +270,26 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
     if (++commits_ == std::atoi(n)) std::raise(SIGKILL);
   tx.commit();
   return id;
+}
+
+std::optional<SnapshotRecord> Store::snapshot(std::int64_t run_id) {
+  Statement st(db_, "SELECT t, n, x, y, phase FROM snapshots WHERE run_id = ?");
+  st.bind(1, run_id);
+  if (!st.step()) return std::nullopt;
+  SnapshotRecord s;
+  s.t = st.column_double(0);
+  const auto n = static_cast<std::size_t>(st.column_int(1));
+  const std::string x = st.column_blob(2), y = st.column_blob(3), ph = st.column_blob(4);
+  if (x.size() != n * sizeof(float) || y.size() != n * sizeof(float) || ph.size() != n)
+    throw DbError("snapshot of run " + std::to_string(run_id) +
+                  ": blob sizes do not match n = " + std::to_string(n));
+  s.x.resize(n);
+  s.y.resize(n);
+  s.phase.resize(n);
+  std::memcpy(s.x.data(), x.data(), x.size());
+  std::memcpy(s.y.data(), y.data(), y.size());
+  std::memcpy(s.phase.data(), ph.data(), ph.size());
+  return s;
 }
 
 void Store::link_run(std::int64_t study_id, std::int64_t run_id, const std::string& point_json) {

@@ -30,6 +30,14 @@ struct RunRecord {
   std::string warnings_json = "[]";
 };
 
+// A run's final particle state (table snapshots): positions in float32, the
+// phase as 0 liquid / 1 solid, ordered by particle id.
+struct SnapshotRecord {
+  double t = 0;
+  std::vector<float> x, y;
+  std::vector<std::uint8_t> phase;
+};
+
 struct SampleRecord {
   double t = 0;
   std::int64_t step = 0;
@@ -66,7 +74,7 @@ struct Table {
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   // Opens or creates the store and migrates it to kSchemaVersion. Throws
   // DbError for a file that is not SQLite, or whose schema is newer than this
@@ -95,7 +103,9 @@ class Store {
   // one (a run is stored exactly once) and only links it. Returns the run id.
   std::int64_t store_run(const RunRecord& run, const std::vector<SampleRecord>& samples,
                          std::optional<std::int64_t> study_id = {},
-                         const std::string& point_json = "{}");
+                         const std::string& point_json = "{}",
+                         const SnapshotRecord* snapshot = nullptr);
+  std::optional<SnapshotRecord> snapshot(std::int64_t run_id);
   void link_run(std::int64_t study_id, std::int64_t run_id, const std::string& point_json);
   std::vector<RunRecord> runs(std::optional<std::int64_t> study_id = {});
   std::vector<SampleRecord> samples(std::int64_t run_id);

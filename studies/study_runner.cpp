@@ -82,6 +82,25 @@ db::RunRecord record_of(const PlannedRun& p, const core::RunResult& r, int threa
   return rec;
 }
 
+// The final state, in particle-id order so that it does not depend on the
+// cell sort (and so on the thread count).
+db::SnapshotRecord snapshot_of(const core::Particles<2>& p, double t) {
+  db::SnapshotRecord s;
+  s.t = t;
+  const std::size_t n = p.size();
+  s.x.resize(n);
+  s.y.resize(n);
+  s.phase.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = p.id[i];
+    if (k >= n) continue;  // ids are 0 .. n-1 by construction
+    s.x[k] = static_cast<float>(p.x[i][0]);
+    s.y[k] = static_cast<float>(p.x[i][1]);
+    s.phase[k] = static_cast<std::uint8_t>(p.phase[i]);
+  }
+  return s;
+}
+
 std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
   std::vector<db::SampleRecord> out;
   out.reserve(r.samples.size());
@@ -306,10 +325,11 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
           if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
           const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
           const auto samples = samples_of(o.result);
+          const auto snapshot = snapshot_of(sim.particles(), o.result.t);
           o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
           if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
           std::lock_guard<std::mutex> lk(store_mu);
-          o.run_id = store.store_run(rec, samples, rep.study_id, pr.point.dump());
+          o.run_id = store.store_run(rec, samples, rep.study_id, pr.point.dump(), &snapshot);
           o.result.samples.clear();  // stored; the report keeps the summary
         } catch (const db::DbError&) {
           throw;  // the store failed: stop the study, whatever the run did

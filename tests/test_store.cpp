@@ -13,6 +13,7 @@ using dca::db::DbError;
 using dca::db::ResultRecord;
 using dca::db::RunRecord;
 using dca::db::SampleRecord;
+using dca::db::SnapshotRecord;
 using dca::db::Store;
 using dca::test::TempPath;
 
@@ -202,4 +203,33 @@ TEST_CASE("Store: export tables list their columns and refuse unknown names", "[
   CHECK(s.table("fits").rows.empty());
   CHECK_FALSE(s.table("fits").columns.empty());
   CHECK_THROWS_WITH(s.table("users"), Catch::Contains("allowed studies, runs"));
+}
+
+TEST_CASE("Store: a run's snapshot round-trips in one transaction with the run", "[db][store]") {
+  TempPath t;
+  Store s(t.str());
+  SnapshotRecord snap;
+  snap.t = 0.25;
+  snap.x = {0.0f, 1.5e-3f, -2.25e-4f};
+  snap.y = {1e-3f, 2e-3f, 3e-3f};
+  snap.phase = {0, 1, 0};
+  const auto id = s.store_run(sample_run("snap"), some_samples(), {}, "{}", &snap);
+  const auto back = s.snapshot(id);
+  REQUIRE(back);
+  CHECK(back->t == 0.25);
+  CHECK(back->x == snap.x);
+  CHECK(back->y == snap.y);
+  CHECK(back->phase == snap.phase);
+  // A run without one has none; a second store of the same hash keeps the first.
+  const auto plain = s.store_run(sample_run("plain"), some_samples());
+  CHECK_FALSE(s.snapshot(plain));
+  SnapshotRecord other = snap;
+  other.x = {9.0f, 9.0f, 9.0f};
+  CHECK(s.store_run(sample_run("snap"), some_samples(), {}, "{}", &other) == id);
+  CHECK(s.snapshot(id)->x == snap.x);
+  // Mismatched arrays are refused and leave no run behind.
+  SnapshotRecord bad = snap;
+  bad.phase.pop_back();
+  CHECK_THROWS_AS(s.store_run(sample_run("bad"), some_samples(), {}, "{}", &bad), DbError);
+  CHECK_FALSE(s.find_run("bad"));
 }

@@ -35,6 +35,9 @@ SessileSide fit_side(const std::vector<Eigen::Vector2d>& pts, double y_wall, boo
     s.theta_deg = std::atan2(t[1], right ? -t[0] : t[0]) * 180.0 / std::numbers::pi;
     s.x_contact = xp;
     s.rms = f.rms;
+    s.circle_x = c.xc;
+    s.circle_y = c.yc;
+    s.circle_r = c.R;
     s.ok = true;
   } catch (const std::invalid_argument& e) {
     s.error = e.what();

@@ -38,6 +38,7 @@ struct SessileProbeSpec {
 struct SessileSide {
   bool ok = false;
   double theta_deg = 0, x_contact = 0, rms = 0, foot = 0;
+  double circle_x = 0, circle_y = 0, circle_r = 0;  // the fitted circle (m), for figures
   std::size_t n = 0;
   std::string error;  // why the side could not be measured
 };

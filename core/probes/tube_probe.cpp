@@ -12,6 +12,8 @@ namespace dca::core {
 TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, double L0,
                              double x_left, double x_right) {
   TubeMeasurement m;
+  m.x_wall_left = x_left;
+  m.x_wall_right = x_right;
   const double x0 = x_left + spec.exclude_layers * L0, x1 = x_right - spec.exclude_layers * L0;
   const int nb = static_cast<int>(std::floor((x1 - x0) / L0));
   if (nb < 3) {
@@ -57,6 +59,8 @@ TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, d
     m.y_apex =
         std::abs(c.yc + dy - mid_end) <= std::abs(c.yc - dy - mid_end) ? c.yc + dy : c.yc - dy;
     m.radius = m.y_apex < c.yc ? c.R : -c.R;
+    m.circle_x = c.xc;
+    m.circle_y = c.yc;
     m.rms = f.rms;
     m.ok = true;
   } catch (const std::invalid_argument& e) {

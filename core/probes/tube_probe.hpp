@@ -59,6 +59,8 @@ struct TubeMeasurement {
   double y_apex = 0;           // the fitted circle's height at mid-channel
   double radius = 0, rms = 0;  // signed radius: > 0 for a meniscus concave up (theta < 90)
   double y_first_left = 0, y_first_right = 0;  // top liquid particle within 1.5 L0 of each wall
+  double circle_x = 0, circle_y = 0;           // the fitted circle's centre (m), for figures
+  double x_wall_left = 0, x_wall_right = 0;    // the wall faces measured against (m)
   std::size_t n = 0;
 };
 
