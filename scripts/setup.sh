@@ -13,20 +13,40 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
+# Optional: Debian's Chromium, for the report's headless browser check
+# (reports/browser_check.sh). Without it that one test is skipped.
+optional=(chromium)
+missing_optional=()
+for p in "${optional[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing_optional+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_optional[@]} -eq 0 ]; then
   echo "setup: all packages present"
   exit 0
 fi
-echo "setup: installing ${missing[*]}"
+echo "setup: installing ${missing[*]} ${missing_optional[*]}"
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then
     sudo="sudo"
+  elif [ ${#missing[@]} -eq 0 ]; then
+    echo "setup: not root: skipping optional ${missing_optional[*]} (the browser check will be skipped)" >&2
+    exit 0
   else
     echo "setup: need root to install: ${missing[*]} (run: su -c $0)" >&2
     exit 1
   fi
 fi
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -q
-$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  $sudo apt-get update -q
+else
+  $sudo apt-get update -q || true
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+if [ ${#missing_optional[@]} -gt 0 ]; then
+  $sudo apt-get install -y -q --no-install-recommends "${missing_optional[@]}" ||
+    echo "setup: could not install ${missing_optional[*]} (optional: the browser check will be skipped)" >&2
+fi

@@ -78,3 +78,14 @@ add_test(NAME "CLI: dca fit says when a store holds no tube runs"
 set_tests_properties("CLI: dca fit says when a store holds no tube runs" PROPERTIES
   PASS_REGULAR_EXPRESSION "no capillary-tube runs with a theta_d"
   DEPENDS "CLI: dca study --json reports planned, reused, ran, failed and wall_s")
+
+# dca report (reports/report.py): every figure from a small fake store and the
+# empty-store messages; then the page of a real tiny store in headless
+# Chromium (skipped, exit 77, where the set-up script could not install it).
+add_test(NAME "Report: every figure from a small store, and clear messages for an empty one"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/reports/test_report.py --dca $<TARGET_FILE:dca>)
+add_test(NAME "Report: dca report's page renders in headless Chromium with every image loaded"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/report_browser_test.sh $<TARGET_FILE:dca>
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties("Report: dca report's page renders in headless Chromium with every image loaded"
+  PROPERTIES SKIP_RETURN_CODE 77)
