@@ -469,13 +469,35 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;
-  CHECK(files == want.size() + 1);  // + quick.json, the suite
+  CHECK(files == want.size() + 2);  // + the suites quick.json and levers_quick.json
   for (const auto& [name, runs] : want) {
     INFO(name);
     const StudySpec spec = load_study_spec(dir + name + ".json");
     CHECK(spec.name == name);
     CHECK_FALSE(spec.cost.empty());
     CHECK_FALSE(spec.description.empty());
+    CHECK(plan_study(spec, &store).runs.size() == runs);
+  }
+  // The speed-against-error levers (studies/presets/levers/), one study each.
+  const std::vector<std::pair<std::string, std::size_t>> levers{{"drop_cutoff", 3},
+                                                                {"drop_time_step", 3},
+                                                                {"drop_precision", 2},
+                                                                {"drop_cells", 2},
+                                                                {"drop_resolution_50um", 1},
+                                                                {"drop_resolution_25um", 1},
+                                                                {"drop_resolution_12.5um", 1},
+                                                                {"tube_precision", 2},
+                                                                {"tube_mass_scaling", 2},
+                                                                {"tube_steady_stop", 3}};
+  std::size_t lever_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "levers"))
+    if (e.path().extension() == ".json") ++lever_files;
+  CHECK(lever_files == levers.size());
+  for (const auto& [file, runs] : levers) {
+    INFO(file);
+    const StudySpec spec = load_study_spec(dir + "levers/" + file + ".json");
+    CHECK(spec.name.rfind("levers_", 0) == 0);
+    CHECK_FALSE(spec.cost.empty());
     CHECK(plan_study(spec, &store).runs.size() == runs);
   }
   const Plan fig6 = plan_study(load_study_spec(dir + "fig6.json"), &store);
