@@ -216,7 +216,7 @@ def lever_only(store, rid):
 
 def tube_points(store):
     """Tube runs with a measured theta_d and Ca > 0, and the counts of those left out."""
-    pts, skip = [], {"failed": 0, "empty": 0, "levers": 0}
+    pts, skip = [], {"failed": 0, "empty": 0, "levers": 0, "wetting": 0}
     for r in store.runs.values():
         if probe_of(r) != "tube":
             continue
@@ -237,9 +237,30 @@ def tube_points(store):
         pts.append({"run": r["id"], "ca": ca, "theta_d": td, "err": fnum(s.get("theta_d_stderr")),
                     "eta_star": eta_key(es) if ok(es) else 0.0, "direction": dir_of(r),
                     "eta": eta_key(dig(r["scene"], "material", "eta")), "speed": fnum(
-                        s.get("substrate_speed"))})
+                        s.get("substrate_speed")),
+                    "wetting": wetting_of(r)})
+    # One curve is one wettability: runs at another (alpha1, alpha2) (a calibrated sweep
+    # beside a preset's default, say) would put two static angles on one plot. Keep the
+    # pair with the most runs (ties: the latest).
+    counts = {}
+    for p in pts:
+        c = counts.setdefault(p["wetting"], [0, 0])
+        c[0] += 1
+        c[1] = max(c[1], p["run"])
+    if len(counts) > 1:
+        keep = max(counts, key=lambda k: tuple(counts[k]))
+        skip["wetting"] = sum(1 for p in pts if p["wetting"] != keep)
+        skip["wetting_kept"] = keep
+        pts = [p for p in pts if p["wetting"] == keep]
     pts.sort(key=lambda p: (p["eta_star"], p["direction"], p["ca"], p["run"]))
     return pts, skip
+
+
+def wetting_of(run):
+    """(alpha1, alpha2) of a run's pair force, to 4 significant digits."""
+    pf = dig(run["scene"], "forces", "pair_force") or {}
+    return tuple(float(f"{fnum(pf.get(k)):.4g}") if ok(pf.get(k)) else None
+                 for k in ("alpha1", "alpha2"))
 
 
 def skipped_note(skip):
@@ -250,6 +271,10 @@ def skipped_note(skip):
         parts.append(f"{skip['empty']} tube run(s) left out: no θd, Ca = 0 or no substrate.direction")
     if skip["levers"]:
         parts.append(f"{skip['levers']} tube run(s) of levers_* studies only left out (see speed_error)")
+    if skip.get("wetting"):
+        a1, a2 = skip["wetting_kept"]
+        parts.append(f"{skip['wetting']} tube run(s) at another α1/α2 left out (shown: α1 = {a1} J, "
+                     f"α2 = {a2} J, the pair with the most runs)")
     return "; ".join(parts)
 
 
@@ -460,7 +485,7 @@ def fig_theta_alpha2(ctx):
             "prov": store.provenance(cal["run_ids"], [res.get("study")])}
 
 
-def load_snapshot(store, probe, cmd):
+def load_snapshot(store, probe, cmd, closeness=None):
     if "snapshots" not in store.tables:
         raise NoData(f"the store has no snapshots table (schema version {store.version}; snapshots "
                      "come with schema 3); runs made by a current dca store their final particles: "
@@ -470,7 +495,12 @@ def load_snapshot(store, probe, cmd):
     # A failed run's last state (NaN, escaped particles) is a poor picture, and a levers_* run
     # is a speed setting: prefer a good run of a regular study.
     good = [i for i in ids if store.runs[i]["termination"] not in FAILED]
-    rid = ([i for i in good if not lever_only(store, i)] or good or ids or [None])[0]
+    pool = [i for i in good if not lever_only(store, i)] or good or ids
+    if closeness and pool:
+        # The most typical picture, not merely the latest run (a calibration's
+        # last run is its extreme setting).
+        pool = sorted(pool, key=lambda i: (closeness(store.runs[i]), -i))
+    rid = (pool or [None])[0]
     if rid is None:
         raise NoData(f"no {probe} run with a snapshot in the store: run `{cmd} --db {store.path}` "
                      "(runs stored before schema 3 have none; a new store makes them)")
@@ -539,7 +569,15 @@ NO_CIRCLE = ("no fitted circle stored for this run (engine before the probes wro
 
 def fig_sessile_snapshot(ctx):
     store = ctx["store"]
-    rid, t, x, y, ph = load_snapshot(store, "sessile", "dca study studies/presets/contact_angle_quick.json")
+    cal = store.latest_calibration("contact_angle")
+    target = fnum((cal["res"] or {}).get("target_theta")) if cal else float("nan")
+
+    def closeness(run):
+        th = fnum(run["summary"].get("theta_s"))
+        return abs(th - target) if ok(th) and ok(target) else float("inf")
+
+    rid, t, x, y, ph = load_snapshot(store, "sessile", "dca study studies/presets/contact_angle_quick.json",
+                                     closeness if ok(target) else None)
     run = store.runs[rid]
     L0 = fnum(dig(run["scene"], "resolution", "L0"))
     sp = dig(run["scene"], "probes", "sessile") or {}
