@@ -388,18 +388,25 @@ def log_axes(ax, xlabel, ylabel, logy=False):
 
 # ----------------------------------------------------------------------------- figures
 
+def calibration_points(ctx, kind, xkey, ykey, what, quick_preset):
+    """The latest calibration of a kind, its fit, all points and those with a value."""
+    cal = ctx["store"].latest_calibration(kind)
+    if not cal:
+        raise NoData(f"no {kind.replace('_', '-')} calibration in the store: run "
+                     f"`dca calibrate {kind.replace('_', '-')} --db {ctx['db']}` or "
+                     f"`dca study studies/presets/{quick_preset}.json --db {ctx['db']}`")
+    res = cal["res"]
+    pts = [p for p in res.get("points") or [] if isinstance(p, dict)]
+    good = sorted([p for p in pts if ok(p.get(xkey), p.get(ykey))], key=lambda p: p[xkey])
+    if not good:
+        raise NoData(f"calibration #{cal['id']} ({kind}) has no point with a measured {what}")
+    return cal, res, res.get("fit") or {}, pts, good
+
+
 def fig_gamma_alpha1(ctx):
     store = ctx["store"]
-    cal = store.latest_calibration("surface_tension")
-    if not cal:
-        raise NoData("no surface-tension calibration in the store: run "
-                     f"`dca calibrate surface-tension --db {ctx['db']}` or "
-                     f"`dca study studies/presets/surface_tension_quick.json --db {ctx['db']}`")
-    res, fit = cal["res"], cal["res"].get("fit") or {}
-    pts = [p for p in res.get("points") or [] if isinstance(p, dict)]
-    good = sorted([p for p in pts if ok(p.get("alpha1"), p.get("gamma"))], key=lambda p: p["alpha1"])
-    if not good:
-        raise NoData(f"calibration #{cal['id']} (surface_tension) has no point with a measured γ")
+    cal, res, fit, pts, good = calibration_points(ctx, "surface_tension", "alpha1", "gamma", "γ",
+                                                  "surface_tension_quick")
     a1 = np.array([p["alpha1"] for p in good])
     g = np.array([p["gamma"] for p in good])
     fig, ax = plt.subplots(figsize=(6, 4.2))
@@ -438,16 +445,8 @@ def fig_gamma_alpha1(ctx):
 
 def fig_theta_alpha2(ctx):
     store = ctx["store"]
-    cal = store.latest_calibration("contact_angle")
-    if not cal:
-        raise NoData("no contact-angle calibration in the store: run "
-                     f"`dca calibrate contact-angle --db {ctx['db']}` or "
-                     f"`dca study studies/presets/contact_angle_quick.json --db {ctx['db']}`")
-    res, fit = cal["res"], cal["res"].get("fit") or {}
-    pts = [p for p in res.get("points") or [] if isinstance(p, dict)]
-    good = sorted([p for p in pts if ok(p.get("alpha2"), p.get("theta_s"))], key=lambda p: p["alpha2"])
-    if not good:
-        raise NoData(f"calibration #{cal['id']} (contact_angle) has no point with a measured θs")
+    cal, res, fit, pts, good = calibration_points(ctx, "contact_angle", "alpha2", "theta_s", "θs",
+                                                  "contact_angle_quick")
     a2 = np.array([p["alpha2"] for p in good])
     fig, ax = plt.subplots(figsize=(6, 4.2))
     errbar(ax, a2, np.array([p["theta_s"] for p in good]),
