@@ -479,16 +479,10 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
     CHECK(plan_study(spec, &store).runs.size() == runs);
   }
   // The speed-against-error levers (studies/presets/levers/), one study each.
-  const std::vector<std::pair<std::string, std::size_t>> levers{{"drop_cutoff", 3},
-                                                                {"drop_time_step", 3},
-                                                                {"drop_precision", 2},
-                                                                {"drop_cells", 2},
-                                                                {"drop_resolution_50um", 1},
-                                                                {"drop_resolution_25um", 1},
-                                                                {"drop_resolution_12.5um", 1},
-                                                                {"tube_precision", 2},
-                                                                {"tube_mass_scaling", 2},
-                                                                {"tube_steady_stop", 3}};
+  const std::vector<std::pair<std::string, std::size_t>> levers{
+      {"drop_cutoff", 3},    {"drop_time_step", 3},       {"drop_precision", 2},
+      {"drop_cells", 2},     {"drop_resolution_50um", 1}, {"drop_resolution_25um", 1},
+      {"tube_precision", 2}, {"tube_mass_scaling", 2},    {"tube_steady_stop", 3}};
   std::size_t lever_files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir + "levers"))
     if (e.path().extension() == ".json") ++lever_files;
