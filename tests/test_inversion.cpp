@@ -273,10 +273,10 @@ TEST_CASE("Surrogate: through three or more fits it is smooth, monotone and exac
   // No jump in slope at a node (the misfit has no kink there).
   for (double e : {0.002, 0.003}) {
     const double d = 1e-7;
-    const double left = surrogate_theta(nodes, ca, e, "advancing") -
-                        surrogate_theta(nodes, ca, e - d, "advancing");
-    const double right = surrogate_theta(nodes, ca, e + d, "advancing") -
-                         surrogate_theta(nodes, ca, e, "advancing");
+    const double left =
+        surrogate_theta(nodes, ca, e, "advancing") - surrogate_theta(nodes, ca, e - d, "advancing");
+    const double right =
+        surrogate_theta(nodes, ca, e + d, "advancing") - surrogate_theta(nodes, ca, e, "advancing");
     CHECK(right == Approx(left).epsilon(1e-3));
   }
   // Between far-apart nodes it is closer to the truth than linear interpolation.
