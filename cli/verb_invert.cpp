@@ -121,11 +121,7 @@ int cmd_invert(const InvertArgs& a, const Common& c) {
                               vf[0].fit_id};
       node->options = fo.fit;
       node->study = name;
-      // The sweep is the stored fits' scene at another eta*: the same eta, L0
-      // and contact area for Eq. 18.
-      node->eta = nodes.front().eta;
-      node->L0 = nodes.front().L0;
-      node->area_over_L0 = nodes.front().area_over_L0;
+      if (!vf[0].run_ids.empty()) studies::set_eq18_from_run(store, vf[0].run_ids.front(), *node);
       rec.update({{"A", node->A}, {"B", node->B}, {"fit_id", node->fit_id}});
     } else {
       error = vf.empty() ? "no runs with an angle" : vf[0].error;

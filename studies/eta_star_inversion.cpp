@@ -21,6 +21,16 @@ double number_or(const json& j, const char* key, double fallback) {
 
 }  // namespace
 
+void set_eq18_from_run(db::Store& store, std::int64_t run_id, FitNode& n) {
+  const auto r = store.run(run_id);
+  if (!r) return;
+  const json s = json::parse(r->scene_json, nullptr, false);
+  n.eta = s["material"]["eta"].get<double>();
+  n.L0 = s["resolution"]["L0"].get<double>();
+  if (s["forces"].contains("interfacial_viscosity"))
+    n.area_over_L0 = s["forces"]["interfacial_viscosity"].value("area_over_L0", 1.0);
+}
+
 std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direction,
                                      const std::optional<std::string>& study) {
   std::map<double, FitNode> latest;  // fits() is in id order: later ones replace
@@ -46,14 +56,7 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
     n.options.huber = number_or(j, "huber", 0.0);  // null: no robust loss
     n.study = j.value("study", "");
     n.fit_id = rec.id;
-    // eta, L0 and the contact area of the fitted runs, for Eq. 18.
-    if (const auto r = rec.run_ids.empty() ? std::nullopt : store.run(rec.run_ids.front())) {
-      const json s = json::parse(r->scene_json, nullptr, false);
-      n.eta = s["material"]["eta"].get<double>();
-      n.L0 = s["resolution"]["L0"].get<double>();
-      if (s["forces"].contains("interfacial_viscosity"))
-        n.area_over_L0 = s["forces"]["interfacial_viscosity"].value("area_over_L0", 1.0);
-    }
+    if (!rec.run_ids.empty()) set_eq18_from_run(store, rec.run_ids.front(), n);
     latest[n.eta_star] = n;
   }
   std::vector<FitNode> out;

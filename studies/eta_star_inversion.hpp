@@ -31,6 +31,8 @@ struct FitNode {
   std::string study{};                       // the study the fit was made from
 };
 
+// eta, L0 and the contact area of a fitted run's scene, for Eq. 18.
+void set_eq18_from_run(db::Store& store, std::int64_t run_id, FitNode& n);
 // The latest stored fit per eta* for a direction (of one study when given).
 std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direction,
                                      const std::optional<std::string>& study);
