@@ -108,13 +108,12 @@ int cmd_report(const std::string& db_path, const std::string& out_dir, const Com
   {
     std::ofstream f(data);
     f << report_data(db_path).dump(1) << "\n";
+    f.close();  // a full disk shows at the flush
     if (!f) throw std::runtime_error("cannot write '" + data + "'");
   }
   std::vector<std::string> args{python(), sc, "--db", db_path, "--out", out_dir, "--data", data};
-  const int rc = run_process(args);
-  if (rc == 0 && !c.quiet)
-    std::printf("report: %s\n", (std::filesystem::path(out_dir) / "index.html").string().c_str());
-  return rc;
+  if (c.quiet) args.push_back("--quiet");  // the script prints the summary line
+  return run_process(args);
 }
 
 }  // namespace dca::cli

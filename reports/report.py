@@ -14,6 +14,7 @@ import html
 import json
 import math
 import os
+import shlex
 import sqlite3
 import sys
 import urllib.parse
@@ -284,12 +285,16 @@ def usable_fit(f):
         r.get("direction") in DIRECTIONS
 
 
-def latest_fits(store, with_form=False):
-    """Latest usable power_law fit per (eta*, direction[, form, space]): later rows supersede."""
+def latest_fits(store, with_form=False, runs=None):
+    """Latest usable power_law fit per (eta*, direction[, form, space]): later rows supersede.
+    With runs (the run ids a figure shows), only fits of those runs: a fit of runs at another
+    wettability would draw its curve, and lend its θs, to points it never saw."""
     best, bad = {}, []
     for f in store.fits("power_law"):
         if not usable_fit(f):
             bad.append(f["id"])
+            continue
+        if runs is not None and not runs.intersection(f["run_ids"]):
             continue
         r = f["res"]
         k = (eta_key(r["eta_star"]), r["direction"])
@@ -434,7 +439,7 @@ def fig_gamma_alpha1(ctx):
     return {"fig": fig,
             "caption": f"Calibration #{cal['id']} (scene {res.get('scene', '?')}): "
                        f"{len(good)} points with a γ" + (f", {failed} without" if failed else "") + ".",
-            "tables": [("Fit", ["slope (1/m)", "± slope", "intercept (N/m)", "± intercept", "R²",
+            "tables": [("Fit", ["slope (1/m²)", "± slope", "intercept (N/m)", "± intercept", "R²",
                                 "target γ (N/m)", "α1 for target (J)"],
                         [[fit.get("slope"), fit.get("slope_stderr"), fit.get("intercept"),
                           fit.get("intercept_stderr"), fit.get("r2"), res.get("target_gamma"), a_t]]),
@@ -712,7 +717,7 @@ def fig_theta_ca(ctx):
         max(nonzero, key=lambda e: (sum(p["eta_star"] == e for p in pts), -e)) if nonzero else None)
     shown = [e for e in (0.0, with_e) if e is not None and e in etas]
     use = [p for p in pts if p["eta_star"] in shown]
-    fits, _ = latest_fits(store)
+    fits, _ = latest_fits(store, runs={p["run"] for p in pts})
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     colours = {0.0: "tab:blue", with_e: "tab:red"}
     for e in shown:
@@ -759,8 +764,10 @@ def fig_density(ctx):
         max(sorted(groups), key=lambda k: len(groups[k]))
     runs = groups[key]
     # The histogram is of plain |cos θ − cos θs|: prefer a plain fit, else convert a normalised one.
+    shown_runs = {p["run"] for p in runs}
     cands = [f for f in store.fits("power_law") if usable_fit(f)
-             and (eta_key(f["res"]["eta_star"]), f["res"]["direction"]) == key]
+             and (eta_key(f["res"]["eta_star"]), f["res"]["direction"]) == key
+             and shown_runs.intersection(f["run_ids"])]
     plain = [f for f in cands if f["res"].get("form", "plain") == "plain"]
     fit = (plain or cands or [None])[-1]
     if fit:
@@ -825,7 +832,7 @@ def fig_theta_ca_eta(ctx):
     etas = sorted({p["eta_star"] for p in pts})
     cmap = plt.get_cmap("viridis")
     colour = {e: cmap(i / max(1, len(etas) - 1) * 0.9) for i, e in enumerate(etas)}
-    fits, _ = latest_fits(store)
+    fits, _ = latest_fits(store, runs={p["run"] for p in pts})
     fig, axes = plt.subplots(1, 2, figsize=(9, 4.2), sharey=True)
     for ax, d in zip(axes, DIRECTIONS):
         any_d = False
@@ -855,7 +862,7 @@ def fig_theta_ca_eta(ctx):
 def fig_normalised(ctx):
     store, data = ctx["store"], ctx["data"]
     pts, skip = tube_points(store)
-    fits, bad = latest_fits(store)
+    fits, bad = latest_fits(store, runs={p["run"] for p in pts} if pts else None)
     if not pts and not fits:
         raise NoData("no tube runs and no power_law fits: run "
                      f"`dca study studies/presets/fig6_fast.json --db {ctx['db']}` and "
@@ -935,7 +942,8 @@ def fig_normalised(ctx):
 
 def fig_A_B_eta(ctx):
     store = ctx["store"]
-    fits, bad = latest_fits(store, with_form=True)
+    pts, _ = tube_points(store)
+    fits, bad = latest_fits(store, with_form=True, runs={p["run"] for p in pts} if pts else None)
     if not fits:
         raise NoData("no power_law fits in the store" + (
             f" (fits #{', #'.join(map(str, bad))} lack finite A, B, θs)" if bad else "") +
@@ -1382,6 +1390,7 @@ def main(argv=None):
     ap.add_argument("--db", required=True, help="the SQLite store (opened read-only)")
     ap.add_argument("--out", required=True, help="output folder: index.html, figures/, report.json")
     ap.add_argument("--data", help="JSON written by `dca report`: engine version, correlations")
+    ap.add_argument("--quiet", action="store_true", help="print nothing on success")
     a = ap.parse_args(argv)
     try:
         store = Store(a.db)
@@ -1402,7 +1411,8 @@ def main(argv=None):
     os.makedirs(figdir, exist_ok=True)
     generated = (data or {}).get("generated") or \
         datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    ctx = {"store": store, "data": data, "db": a.db}
+    # "db" goes into the commands the no-data messages suggest: quoted for a shell.
+    ctx = {"store": store, "data": data, "db": shlex.quote(a.db)}
     entries, results = [], []
     for name, title, func in FIGURES:
         ent, res = render_figure(name, title, func, ctx, figdir)
@@ -1412,8 +1422,10 @@ def main(argv=None):
     with open(os.path.join(a.out, "report.json"), "w", encoding="utf-8") as f:
         json.dump(entries, f, indent=1)
         f.write("\n")
+    store.con.close()
     drawn = sum(x["status"] == "ok" for x in entries)
-    print(f"report: {drawn}/{len(entries)} figures drawn, {os.path.join(a.out, 'index.html')}")
+    if not a.quiet:
+        print(f"report: {drawn}/{len(entries)} figures drawn, {os.path.join(a.out, 'index.html')}")
     return 0
 
 
