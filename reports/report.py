@@ -394,7 +394,8 @@ def log_axes(ax, xlabel, ylabel, logy=False):
 # ----------------------------------------------------------------------------- figures
 
 def calibration_points(ctx, kind, xkey, ykey, what, quick_preset):
-    """The latest calibration of a kind, its fit, all points and those with a value."""
+    """The latest calibration of a kind, its fit, all points, those with a value, and the x for
+    the target (interpolated between points, else from the line; NaN without a target)."""
     cal = ctx["store"].latest_calibration(kind)
     if not cal:
         raise NoData(f"no {kind.replace('_', '-')} calibration in the store: run "
@@ -405,13 +406,16 @@ def calibration_points(ctx, kind, xkey, ykey, what, quick_preset):
     good = sorted([p for p in pts if ok(p.get(xkey), p.get(ykey))], key=lambda p: p[xkey])
     if not good:
         raise NoData(f"calibration #{cal['id']} ({kind}) has no point with a measured {what}")
-    return cal, res, res.get("fit") or {}, pts, good
+    x_t = fnum(res.get(f"{xkey}_for_target_interp"))
+    if not math.isfinite(x_t):
+        x_t = fnum(res.get(f"{xkey}_for_target"))
+    return cal, res, res.get("fit") or {}, pts, good, x_t
 
 
 def fig_gamma_alpha1(ctx):
     store = ctx["store"]
-    cal, res, fit, pts, good = calibration_points(ctx, "surface_tension", "alpha1", "gamma", "γ",
-                                                  "surface_tension_quick")
+    cal, res, fit, pts, good, a_t = calibration_points(ctx, "surface_tension", "alpha1", "gamma", "γ",
+                                                       "surface_tension_quick")
     a1 = np.array([p["alpha1"] for p in good])
     g = np.array([p["gamma"] for p in good])
     fig, ax = plt.subplots(figsize=(6, 4.2))
@@ -423,9 +427,6 @@ def fig_gamma_alpha1(ctx):
                 label=f"γ = {fit['slope']:.4g}·α1 + {fit['intercept']:.3g} "
                       f"(R² = {fnum(fit.get('r2')):.4f})")
     tgt = fnum(res.get("target_gamma"))
-    a_t = fnum(res.get("alpha1_for_target_interp"))
-    if not math.isfinite(a_t):
-        a_t = fnum(res.get("alpha1_for_target"))
     if math.isfinite(tgt) and math.isfinite(a_t):
         ax.plot([a_t], [tgt], "r*", ms=11, label=f"target γ = {tgt:g} N/m at α1 = {a_t:.4g} J")
     ax.set_xlabel("α1 (J)")
@@ -450,8 +451,8 @@ def fig_gamma_alpha1(ctx):
 
 def fig_theta_alpha2(ctx):
     store = ctx["store"]
-    cal, res, fit, pts, good = calibration_points(ctx, "contact_angle", "alpha2", "theta_s", "θs",
-                                                  "contact_angle_quick")
+    cal, res, fit, pts, good, a_t = calibration_points(ctx, "contact_angle", "alpha2", "theta_s", "θs",
+                                                       "contact_angle_quick")
     a2 = np.array([p["alpha2"] for p in good])
     fig, ax = plt.subplots(figsize=(6, 4.2))
     errbar(ax, a2, np.array([p["theta_s"] for p in good]),
@@ -463,9 +464,6 @@ def fig_theta_alpha2(ctx):
                 label=f"cos θs = {fit['slope']:.4g}·α2 + {fit['intercept']:.3g} "
                       f"(R² = {fnum(fit.get('r2')):.4f})")
     tgt = fnum(res.get("target_theta"))
-    a_t = fnum(res.get("alpha2_for_target_interp"))
-    if not math.isfinite(a_t):
-        a_t = fnum(res.get("alpha2_for_target"))
     if math.isfinite(tgt) and math.isfinite(a_t):
         ax.plot([a_t], [tgt], "r*", ms=11, label=f"target θs = {tgt:g}° at α2 = {a_t:.4g} J")
     ax.set_xlabel("α2 (J)")
