@@ -214,6 +214,20 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bo.out, "also write the rows, machine and build to this JSON file");
   add_common(bench);
 
+  dca::cli::SelftestArgs sa;
+  auto* self = app.add_subcommand(
+      "selftest", "the hard-case stability suite: edge-of-range scenes held to expectations");
+  self->add_flag("--hard", sa.hard, "run the stability suite (short time limits, a few minutes)");
+  self->add_flag("--list", sa.list, "list the cases and their expectations");
+  self->add_flag("--quick", sa.quick,
+                 "only the cases marked quick (seconds each; what ctest runs)");
+  self->add_option("--case", sa.cases, "run only these cases (repeatable)");
+  self->add_option("--time-scale", sa.time_scale, "multiply each case's simulated time")
+      ->capture_default_str();
+  self->add_option("--scenes", sa.scenes_dir, "folder of the scene files (default: the source's)")
+      ->check(CLI::ExistingDirectory);
+  add_common(self);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -241,6 +255,7 @@ int main(int argc, char** argv) {
     if (*exp) return dca::cli::cmd_export(db_path, ex_table, ex_format, ex_study, ex_out, c);
     if (*rep) return dca::cli::cmd_report(db_path, rep_out, c);
     if (*bench) return dca::cli::cmd_bench(bo, c);
+    if (*self) return dca::cli::cmd_selftest(sa, c);
     if (*st) {
       if (st_scene.empty())
         st_scene = std::string(DCA_SOURCE_DIR) +

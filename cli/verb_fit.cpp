@@ -48,10 +48,20 @@ int cmd_fit(const FitArgs& a, const Common& c) {
               a.study.empty() ? "all tube runs" : ("study " + a.study).c_str());
   std::printf("%9s %-10s %8s %10s %10s %8s %7s %7s %4s %17s %8s  %s\n", "eta*", "direction",
               "theta_s", "A", "+-", "B", "+-", "COR", "n", "Ca range", "paper B", "theta_s from");
+  auto left_out = [](const studies::TubeFit& f) {
+    if (f.skipped_failed.empty() && f.skipped_unmeasured.empty()) return;
+    std::string ids;
+    for (const auto& [id, why] : f.skipped_failed)
+      ids += (ids.empty() ? "" : ", ") + std::to_string(id) + " " + why;
+    std::printf("%9s %-10s left out: %zu failed run(s)%s%s%s, %zu without a theta_d\n", "",
+                f.direction.c_str(), f.skipped_failed.size(), ids.empty() ? "" : " (", ids.c_str(),
+                ids.empty() ? "" : ")", f.skipped_unmeasured.size());
+  };
   for (const auto& f : fits) {
     if (!f.error.empty()) {
       std::printf("%9.4g %-10s %8.2f  not fitted: %s\n", f.eta_star, f.direction.c_str(), f.theta_s,
                   f.error.c_str());
+      left_out(f);
       continue;
     }
     const auto& p = f.fit;
@@ -60,6 +70,7 @@ int cmd_fit(const FitArgs& a, const Common& c) {
     std::printf("%9.4g %-10s %8.2f %10.4g %10.2g %8.3f %7.3f %7.3f %4zu %8.2g-%-8.2g %8s  %s\n",
                 f.eta_star, f.direction.c_str(), f.theta_s, p.A, p.A_stderr, p.B, p.B_stderr, p.cor,
                 p.n, p.ca_lo, p.ca_hi, paper, f.theta_s_source.c_str());
+    left_out(f);
   }
   std::printf("fits stored in %s (table fits)\n", a.db.c_str());
   return 0;

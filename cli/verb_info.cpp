@@ -103,6 +103,7 @@ int cmd_params(const Common& c) {
   print_params<Resolution>("resolution", out, t);
   print_params<KernelSpec>("kernel", out, t);
   print_params<NumericsSpec>("numerics", out, t);
+  print_params<StabilitySpec>("stability", out, t);
   print_params<MonaghanViscosity>("forces.artificial_viscosity", out, t);
   print_params<MorrisViscosity>("forces.laminar_viscosity", out, t);
   print_params<InterfacialViscosity>("forces.interfacial_viscosity", out, t);

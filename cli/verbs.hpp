@@ -69,4 +69,12 @@ struct BenchOptions {
 };
 int cmd_bench(const BenchOptions& o, const Common& c);
 
+struct SelftestArgs {
+  bool hard = false, list = false, quick = false;
+  std::vector<std::string> cases;
+  double time_scale = 1.0;
+  std::string scenes_dir;
+};
+int cmd_selftest(const SelftestArgs& a, const Common& c);
+
 }  // namespace dca::cli

@@ -1,4 +1,5 @@
 // The run loop: steps, probes at their cadence, stop rules, VTK frames, progress.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -20,7 +21,6 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
 
   RunResult res;
   res.particles = p_.size();
-  res.warnings = warnings_;
   res.neighbours_mean = neighbours_mean();
   const SteadySpec steady_spec = scene_.steady.value_or(with_defaults<SteadySpec>());
   SteadySignal signal(steady_spec);
@@ -70,7 +70,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
               {"y_wall", m.y_wall},
               {"kinetic_energy", m.kinetic_energy},
               {"v_rms", m.v_rms},
-              {"dt", dt_}}};
+              {"dt", dt_},
+              {"mach", mach_now_},
+              {"compression", compression_now_}}};
     res.samples.push_back(std::move(s));
     // A failed fit adds nothing: the steady test needs measured angles.
     if (std::isfinite(m.theta_mean)) signal.add(t_, m.theta_mean, 0.0);
@@ -87,7 +89,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
                             {"u_first_bottom", m.u_first_bottom},
                             {"u_first_top", m.u_first_top},
                             {"n", static_cast<double>(m.n)},
-                            {"dt", dt_}}});
+                            {"dt", dt_},
+                            {"mach", mach_now_},
+                            {"compression", compression_now_}}});
     if (m.ok) signal.add(t_, m.slip_mean, 0.0);
   };
   // Tube: the contact-line speed on each wall is the least-squares slope of its
@@ -159,7 +163,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
                             {"ca", ca},
                             {"travel", travelled},
                             {"stable", stable ? 1.0 : 0.0},
-                            {"dt", dt_}}});
+                            {"dt", dt_},
+                            {"mach", mach_now_},
+                            {"compression", compression_now_}}});
   };
   // Tube steady stop: theta_d's standard error (autocorrelated) below
   // stop_stderr over enough stable samples, and no drift: the means of the two
@@ -207,7 +213,9 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
               {"shape_error", d.shape_error},
               {"kinetic_energy", d.kinetic_energy},
               {"v_rms", d.v_rms},
-              {"dt", dt_}}};
+              {"dt", dt_},
+              {"mach", mach_now_},
+              {"compression", compression_now_}}};
     res.samples.push_back(std::move(s));
     signal.add(t_, d.gamma, d.shape_error);
   };
@@ -308,6 +316,30 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
       for (const char* k : {"radius", "pressure_bulk", "rho_bulk"}) res.summary[k] = mean_of(k);
     }
   }
+  // Weak compressibility judged where results are measured: the median
+  // V_max/c of the samples in the run's second half (scene.hpp, StabilitySpec).
+  std::vector<double> late;
+  for (const auto& smp : res.samples)
+    if (smp.t >= 0.5 * res.t) late.push_back(smp.get("mach"));
+  if (late.size() >= 3) {
+    std::sort(late.begin(), late.end());
+    const double med = late[late.size() / 2], top = late.back();
+    res.summary["mach_late_median"] = med;
+    res.summary["mach_late_max"] = top;
+    if (med > scene_.stability.max_mach) {
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "V_max/c over the run's second half: median %.3g, max %.3g, above %.3g "
+                    "(c = %.3g m/s): weak compressibility needs c >= 10 V_max; results of this run "
+                    "are not those of a nearly incompressible liquid",
+                    med, top, scene_.stability.max_mach, eos_.c);
+      warnings_.push_back(buf);
+    }
+  }
+  res.warnings = warnings_;
+  res.summary["max_mach"] = max_mach_;
+  res.summary["max_compression"] = max_compression_;
+  if (steps_ > 0) res.summary["min_dt"] = dt_min_, res.summary["max_dt"] = dt_max_;
   if (scene_.numerics.mass_scaling != 1.0)
     res.summary["mass_scaling"] = scene_.numerics.mass_scaling;
   if (const auto& iv = scene_.forces.interfacial_viscosity) {

@@ -17,7 +17,10 @@ enum class Termination {
   step_limit,
   unstable_nan,
   escaped_domain,
-  penetration
+  penetration,
+  density_error,
+  dt_collapsed,
+  refused  // the engine rejected the scene before the first step (e.g. dt above the CFL limit)
 };
 
 inline const char* to_string(Termination t) {
@@ -34,12 +37,29 @@ inline const char* to_string(Termination t) {
       return "escaped_domain";
     case Termination::penetration:
       return "penetration";
+    case Termination::density_error:
+      return "density_error";
+    case Termination::dt_collapsed:
+      return "dt_collapsed";
+    case Termination::refused:
+      return "refused";
   }
   return "unknown";
 }
 inline bool is_failure(Termination t) {
   return t == Termination::unstable_nan || t == Termination::escaped_domain ||
-         t == Termination::penetration;
+         t == Termination::penetration || t == Termination::density_error ||
+         t == Termination::dt_collapsed || t == Termination::refused;
+}
+
+// The stored termination names of is_failure() (the store keeps a run's
+// termination as text).
+inline bool is_failure_name(const std::string& name) {
+  for (Termination t :
+       {Termination::unstable_nan, Termination::escaped_domain, Termination::penetration,
+        Termination::density_error, Termination::dt_collapsed})
+    if (name == to_string(t)) return true;
+  return false;
 }
 
 struct Sample {
@@ -62,9 +82,10 @@ struct RunResult {
   std::size_t particles = 0;
   double neighbours_mean = 0;
   std::vector<Sample> samples;
+  // Probe results (gamma, theta_d, ...) and the run's diagnostics (max_mach,
+  // max_compression, min_dt, ...), whatever its termination.
   std::map<std::string, double> summary;
-  std::vector<std::string> warnings;  // e.g. a wall thinner than the pair force's range  // e.g.
-                                      // gamma, radius, pressure_bulk, shape_error
+  std::vector<std::string> warnings;  // e.g. a wall thinner than the pair force's range
 };
 
 struct Progress {

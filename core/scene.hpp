@@ -79,6 +79,30 @@ struct NumericsSpec {
        &NumericsSpec::mass_scaling},
   }};
 };
+// Guards that stop a run with a diagnosed reason rather than let it end with a
+// garbage result. Weakly compressible SPH holds the density within about the
+// Mach number squared of rho0 (Monaghan 1994, J. Comput. Phys. 110, 399: c >=
+// 10 V_max gives ~1 %). A lattice start is far from that for a few ms (the
+// quick droplet: V_max/c 0.72 and 37 % compression at its peak, 7 % and 0.001
+// once round), so the Mach bound is judged on the run's second half and the
+// density bound stops only a breakdown (default: a liquid particle at twice
+// rho0, density_error). An adaptive dt that falls orders of magnitude below
+// its largest value so far means accelerations diverge (dt_collapsed).
+struct StabilitySpec {
+  double max_compression, min_dt_ratio, max_mach;
+  static constexpr std::array<ParamSpec<StabilitySpec>, 3> kParams{{
+      {"max_compression", "-", 1.0, 0.0, 10.0, true, false,
+       "largest (rho - rho0) / rho0 of a liquid particle before the run stops (density_error)",
+       &StabilitySpec::max_compression},
+      {"min_dt_ratio", "-", 1e-3, 0.0, 1.0, false, false,
+       "adaptive dt / the run's largest dt so far below which it stops (dt_collapsed; 0 = off)",
+       &StabilitySpec::min_dt_ratio},
+      {"max_mach", "-", 0.1, 0.0, 10.0, true, false,
+       "V_max / c above which the run warns: median over the run's second half, or the substrate "
+       "speed (weak compressibility needs c >= 10 V_max)",
+       &StabilitySpec::max_mach},
+  }};
+};
 struct PairForceSpec {
   PairLaw law;  // holds the law's own declared parameters
   PairStrengths strengths;
@@ -227,6 +251,7 @@ struct Scene {
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
   double domain_margin = 10.0;  // particles farther than this many extents escape
+  StabilitySpec stability = with_defaults<StabilitySpec>();
   // Liquid particles start displaced by up to jitter * L0 per axis (uniform, a
   // fixed function of seed and particle index): repeats of a study differ
   // only through the seed, since a run is otherwise deterministic.

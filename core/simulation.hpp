@@ -59,6 +59,12 @@ class Simulation {
   Particles<Dim>& particles() { return p_; }
   const Scene& scene() const { return scene_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // The run's extremes so far: largest V/c and (rho - rho0)/rho0 of a liquid
+  // particle, smallest dt; what the stability guards watch.
+  struct Diagnostics {
+    double max_mach, max_compression, min_dt, max_dt;
+  };
+  Diagnostics diagnostics() const { return {max_mach_, max_compression_, dt_min_, dt_max_}; }
   // Mean number of other particles within the kernel cut-off (self excluded).
   double neighbours_mean();
   const PhaseTimes& phase_times() const { return times_; }
@@ -94,6 +100,9 @@ class Simulation {
   template <class Weight>
   void kernel_sum(Weight weight, std::vector<double>& out);
   bool check_state(Termination& why, std::string& detail);
+  bool check_guards(Termination& why, std::string& detail);
+  void measure_extremes();
+  std::string state_text() const;
   void update_maxima();
 
   Scene scene_;
@@ -129,6 +138,11 @@ class Simulation {
   };
   std::vector<SolidRegion> solids_;
   std::vector<std::string> warnings_;
+  // Extremes over the steps so far (stability guards and the run's diagnostics).
+  double dt_max_ = 0, dt_min_ = kInf, max_mach_ = 0, max_compression_ = 0;
+  double mach_now_ = 0, compression_now_ = 0;  // this step's, recorded with each sample
+  std::size_t most_compressed_ = 0;
+  bool dt_warned_ = false;
   Termination fail_reason_ = Termination::time_limit;
   std::string fail_detail_;
 };

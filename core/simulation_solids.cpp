@@ -129,12 +129,12 @@ bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
   a_max_ = std::sqrt(amax2);
   if (!finite) {
     why = Termination::unstable_nan;
-    detail = "non-finite position, velocity or acceleration at step " + std::to_string(steps_);
+    detail = "non-finite position, velocity or acceleration at " + state_text();
     return false;
   }
   if (!inside) {
     why = Termination::escaped_domain;
-    detail = "a particle left the domain at step " + std::to_string(steps_);
+    detail = "a particle left the domain (geometry/domain_margin) at " + state_text();
     return false;
   }
   // Penetration: a liquid particle inside the extent of a solid block (its
@@ -148,8 +148,8 @@ bool Simulation<Dim>::check_state(Termination& why, std::string& detail) {
         in = p_.x[i][d] > reg.lo[d] + shift[d] && p_.x[i][d] < reg.hi[d] + shift[d];
       if (in) {
         why = Termination::penetration;
-        detail = "liquid particle " + std::to_string(p_.id[i]) + " entered a solid at step " +
-                 std::to_string(steps_);
+        detail =
+            "liquid particle " + std::to_string(p_.id[i]) + " entered a solid at " + state_text();
         return false;
       }
     }

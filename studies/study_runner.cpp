@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/errors.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
 #include "core/version.hpp"
@@ -333,6 +334,17 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
           o.result.samples.clear();  // stored; the report keeps the summary
         } catch (const db::DbError&) {
           throw;  // the store failed: stop the study, whatever the run did
+        } catch (const core::SceneError& e) {
+          // Deterministic: the same scene is refused again, so it is stored as
+          // a failed run (a resume reuses it instead of retrying forever).
+          o.status = RunStatus::failed;
+          o.error = e.what();
+          o.result = core::RunResult{};
+          o.result.reason = core::Termination::refused;
+          o.result.detail = e.what();
+          const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
+          std::lock_guard<std::mutex> lk(store_mu);
+          o.run_id = store.store_run(rec, {}, rep.study_id, pr.point.dump(), nullptr);
         } catch (const std::exception& e) {
           o.status = RunStatus::failed;
           o.error = e.what();

@@ -137,6 +137,7 @@ std::string expand_param(const std::string& name) {
 
 StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std::string& label) {
   return with_label(label, [&] {
+    core::check_json_depth(j, "the spec");
     jf::check_keys(j, "",
                    {"name", "description", "cost", "type", "scene", "set", "vary", "linked",
                     "probes", "stop", "time", "repeats", "use_calibrations", "target"});

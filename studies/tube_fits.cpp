@@ -1,8 +1,10 @@
 #include "studies/tube_fits.hpp"
 
 #include <cmath>
+
 #include <map>
 #include <stdexcept>
+#include "core/run_result.hpp"
 
 using nlohmann::json;
 
@@ -12,6 +14,11 @@ namespace {
 struct Row {
   std::int64_t id;
   double ca, theta_d, theta_std;
+};
+struct Group {
+  std::vector<Row> rows;
+  std::vector<std::pair<std::int64_t, std::string>> failed;
+  std::vector<std::int64_t> unmeasured;
 };
 
 double num(const json& j, const char* k) {
@@ -24,6 +31,11 @@ json to_json(const TubeFit& f) {
   json j = {{"eta_star", f.eta_star}, {"direction", f.direction},
             {"theta_s", f.theta_s},   {"theta_s_source", f.theta_s_source},
             {"run_ids", f.run_ids},   {"fit_id", f.fit_id}};
+  json failed = json::array();
+  for (const auto& [id, why] : f.skipped_failed)
+    failed.push_back({{"run_id", id}, {"termination", why}});
+  j["skipped_failed"] = failed;
+  j["skipped_unmeasured"] = f.skipped_unmeasured;
   if (!f.error.empty()) {
     j["error"] = f.error;
     return j;
@@ -57,32 +69,56 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
       throw std::invalid_argument("--study: no study named '" + *opt.study + "' in the store");
     study_id = s->id;
   }
-  // (eta*, direction) -> rows with an angle
-  std::map<std::pair<double, std::string>, std::vector<Row>> groups;
+  // (eta*, direction) -> rows with an angle, and the runs left out
+  std::map<std::pair<double, std::string>, Group> groups;
   for (const auto& r : store.runs(study_id)) {
     const json scene = json::parse(r.scene_json, nullptr, false);
     const json sum = json::parse(r.summary_json, nullptr, false);
     if (!scene.is_object() || !sum.is_object() || !scene.contains("probes") ||
         !scene["probes"].contains("tube") || !scene.contains("substrate"))
       continue;
-    const double th = num(sum, "theta_d"), ca = num(sum, "ca");
-    if (!std::isfinite(th) || !(ca > 0)) continue;
-    const double eta = std::isfinite(num(sum, "eta_star")) ? num(sum, "eta_star") : 0.0;
+    // eta* from the scene, so that a failed run (no summary values) is placed
+    // in its group too.
+    double eta = 0;
+    if (const auto& f = scene.value("forces", json::object());
+        f.contains("interfacial_viscosity") && f["interfacial_viscosity"].is_object())
+      eta = num(f["interfacial_viscosity"], "eta_star");
+    if (!std::isfinite(eta)) eta = 0;
     if (opt.eta_star && std::abs(eta - *opt.eta_star) > 1e-12 * std::max(1.0, *opt.eta_star))
       continue;
     const std::string dir = scene["substrate"].value("direction", "advancing");
+    Group& g = groups[{eta, dir}];
+    if (core::is_failure_name(r.termination)) {
+      g.failed.emplace_back(r.id, r.termination);
+      continue;
+    }
+    const double th = num(sum, "theta_d"), ca = num(sum, "ca");
+    if (!std::isfinite(th) || !(ca > 0)) {
+      g.unmeasured.push_back(r.id);
+      continue;
+    }
     const double se = num(sum, "theta_d_stderr");
-    groups[{eta, dir}].push_back({r.id, ca, th, std::isfinite(se) ? se : 0.0});
+    g.rows.push_back({r.id, ca, th, std::isfinite(se) ? se : 0.0});
   }
-  if (groups.empty())
+  std::size_t measured = 0;
+  for (const auto& [k, g] : groups) measured += g.rows.size();
+  if (measured == 0)
     throw std::invalid_argument("no capillary-tube runs with a theta_d and Ca > 0" +
                                 std::string(opt.study ? " in study '" + *opt.study + "'" : "") +
                                 (opt.eta_star ? " at that eta*" : ""));
   std::vector<TubeFit> out;
-  for (auto& [key, rows] : groups) {
+  for (auto& [key, group] : groups) {
+    const auto& rows = group.rows;
     TubeFit f;
     f.eta_star = key.first;
     f.direction = key.second;
+    f.skipped_failed = group.failed;
+    f.skipped_unmeasured = group.unmeasured;
+    if (rows.empty()) {
+      f.error = "no run of this group has a theta_d";
+      out.push_back(std::move(f));
+      continue;
+    }
     const auto& given = f.direction == "advancing" ? opt.theta_s_advancing : opt.theta_s_receding;
     if (given) {
       f.theta_s = *given;

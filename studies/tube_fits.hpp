@@ -31,9 +31,14 @@ struct TubeFit {
   std::vector<std::int64_t> run_ids;
   std::int64_t fit_id = 0;
   std::string error;  // a group that could not be fitted (too few points, ...)
+  // Runs of this group left out: failed (unstable) runs with their
+  // termination, and finished runs without a theta_d (no stable samples).
+  std::vector<std::pair<std::int64_t, std::string>> skipped_failed;
+  std::vector<std::int64_t> skipped_unmeasured;
 };
 
-// Fits and stores every group; throws std::invalid_argument when the study is
+// Fits and stores every group; failed runs are never fitted, and each fit
+// lists the runs it left out. Throws std::invalid_argument when the study is
 // unknown or holds no tube runs with an angle.
 std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt);
 nlohmann::json to_json(const TubeFit& f);

@@ -20,6 +20,11 @@ add_test(NAME "CLI: dca bench refuses an unknown precision"
 set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
   PASS_REGULAR_EXPRESSION "--precision: allowed double, float")
 
+# The hard-case stability suite, CI-sized (the full suite: dca selftest --hard,
+# about 10 minutes here; README "Reliability").
+add_test(NAME "Stability: dca selftest --hard --quick meets every expectation"
+         COMMAND dca selftest --hard --quick -q --threads 1)
+
 # The study tests start dca itself (a killed study, two processes on one store).
 add_dependencies(dca_tests dca)
 target_compile_definitions(dca_tests PRIVATE DCA_EXE="$<TARGET_FILE:dca>")

@@ -23,11 +23,13 @@
 #include "studies/sha256.hpp"
 #include "studies/study_runner.hpp"
 #include "studies/study_spec.hpp"
+#include "tests/process_helpers.hpp"
 #include "tests/temp_path.hpp"
 
 using nlohmann::json;
 using namespace dca::studies;
 using dca::test::TempPath;
+using namespace dca::test;
 
 namespace {
 
@@ -65,48 +67,6 @@ double at(const Plan& p, std::size_t k, const std::string& dotted) {
   return j.get<double>();
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-}
-
-pid_t spawn(const std::vector<std::string>& args, const char* env_key = nullptr,
-            const char* env_value = nullptr) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (env_key) setenv(env_key, env_value, 1);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
-
-std::int64_t scalar(dca::db::Store& s, const std::string& sql) {
-  dca::db::Statement st(s.database(), sql);
-  return st.step() ? st.column_int(0) : -1;
-}
-
-// Stored runs, read without migrating or locking (the child owns the store).
-std::int64_t stored_runs(const std::string& path) {
-  if (!std::filesystem::exists(path)) return 0;
-  try {
-    dca::db::Database db(path, 1000, true);
-    dca::db::Statement st(db, "SELECT count(*) FROM runs");
-    return st.step() ? st.column_int(0) : 0;
-  } catch (const dca::db::DbError&) {
-    return 0;  // not created or migrated yet
-  }
-}
-
 // Two short runs, then four of about a second each (1 thread, no steady stop):
 // a kill after the second lands inside the third.
 json crash_spec() {
@@ -114,11 +74,6 @@ json crash_spec() {
   spec["stop"] = {{"steady", nullptr}};
   spec["vary"] = {{{"param", "time.t_max"}, {"values", {0.002, 0.003, 0.05, 0.051, 0.052, 0.053}}}};
   return spec;
-}
-
-std::string integrity(dca::db::Store& s) {
-  dca::db::Statement st(s.database(), "PRAGMA integrity_check;");
-  return st.step() ? st.column_text(0) : "";
 }
 
 }  // namespace
@@ -265,7 +220,7 @@ TEST_CASE("Study: repeats differ only through the jitter seed", "[study]") {
   CHECK(largest > 0.04);
 }
 
-TEST_CASE("Study: stored runs are reused, and a run that throws is failed and not stored",
+TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stored as failed",
           "[study]") {
   TempPath t;
   dca::db::Store store(t.str());
@@ -295,9 +250,19 @@ TEST_CASE("Study: stored runs are reused, and a run that throws is failed and no
   bad["vary"] = {{{"param", "alpha1"}, {"values", {2e-4}}}};
   const auto r3 = run_study(plan_of(bad, &store), store, opt);
   CHECK(r3.failed == 1);
-  CHECK(r3.outcomes[0].run_id == 0);
   CHECK_THAT(r3.outcomes[0].error, Catch::Contains("/time/dt"));
-  CHECK(store.run_count() == 3);
+  // Refused by the engine: stored as a failed run with its reason, and reused
+  // (not retried) by a rerun.
+  REQUIRE(r3.outcomes[0].run_id > 0);
+  CHECK(store.run_count() == 4);
+  const auto rec = store.run(r3.outcomes[0].run_id);
+  REQUIRE(rec);
+  CHECK(rec->termination == "refused");
+  CHECK_THAT(rec->detail, Catch::Contains("exceeds the CFL limit"));
+  const auto r4 = run_study(plan_of(bad, &store), store, opt);
+  CHECK(r4.reused == 1);
+  CHECK(r4.ran == 0);
+  CHECK(store.run_count() == 4);
 }
 
 TEST_CASE("Study: calibrations are stored with their runs and read by later studies", "[study]") {

@@ -33,6 +33,22 @@ DropletMeasurement measure_droplet(const Particles<Dim>& p, double margin, doubl
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.phase[i] == Phase::liquid) rho_mean += p.rho[i], ++n_liq;
   rho_mean /= static_cast<double>(n_liq);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  d.v_rms = std::sqrt(2.0 * d.kinetic_energy / mass);
+  // A drop no larger than half the margin (half a kernel support or so) is
+  // all surface layer: no bulk pressure, so no gamma (NaN, not a number from
+  // the surface layer; a 4 x 4 drop gave 0.044 N/m against 0.28). Drops
+  // between that and twice the margin keep the inner-half bulk below, biased
+  // but used by the plumbing tests' 12 x 12 drops.
+  // (The extent, not a radius from the mean density: a drop that small has
+  // a summation density far below rho0 everywhere.)
+  double extent = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == Phase::liquid) extent = std::max(extent, (p.x[i] - centre).norm());
+  if (extent <= 0.5 * margin) {
+    d.gamma = d.radius = d.pressure_bulk = nan;
+    return d;
+  }
   double r_bulk = radius_at(rho_mean) - margin;
   // A droplet smaller than twice the margin still gets a bulk: its inner half.
   if (r_bulk < 0.5 * radius_at(rho_mean)) r_bulk = 0.5 * radius_at(rho_mean);
@@ -45,7 +61,10 @@ DropletMeasurement measure_droplet(const Particles<Dim>& p, double margin, doubl
     p_vir += p.p_vir[i];
     ++nb;
   }
-  if (nb == 0) return d;
+  if (nb == 0) {
+    d.gamma = d.radius = d.pressure_bulk = nan;
+    return d;
+  }
   d.bulk_count = nb;
   d.rho_bulk = rho_b / nb;
   d.pressure_eos_bulk = p_eos / nb;
@@ -53,7 +72,6 @@ DropletMeasurement measure_droplet(const Particles<Dim>& p, double margin, doubl
   d.pressure_bulk = d.pressure_eos_bulk + d.pressure_virial_bulk;
   d.radius = radius_at(d.rho_bulk);
   d.gamma = d.pressure_bulk * d.radius / (Dim - 1);
-  d.v_rms = std::sqrt(2.0 * d.kinetic_energy / mass);
 
   if constexpr (Dim == 2) {
     const int nbins =

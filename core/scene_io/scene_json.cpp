@@ -87,10 +87,11 @@ void finish_interfacial(Scene& s) {
 }  // namespace
 
 Scene parse_scene(const json& j) {
-  check_keys(
-      j, "",
-      {"name", "description", "dimension", "material", "resolution", "kernel", "density", "forces",
-       "geometry", "time", "probes", "stop", "output", "threads", "substrate", "numerics"});
+  check_json_depth(j, "the scene");
+  check_keys(j, "",
+             {"name", "description", "dimension", "material", "resolution", "kernel", "density",
+              "forces", "geometry", "time", "probes", "stop", "output", "threads", "substrate",
+              "numerics", "stability"});
   Scene s;
   if (j.contains("name")) s.name = string_at(j["name"], "/name");
   if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos)
@@ -129,6 +130,8 @@ Scene parse_scene(const json& j) {
                          "unknown precision '" + pr + "'; allowed: double, float");
     }
   }
+  if (j.contains("stability"))
+    s.stability = parse_params<StabilitySpec>(j["stability"], "/stability");
   if (j.contains("density")) {
     const std::string d = string_at(j["density"], "/density");
     if (d == "summation")
@@ -299,6 +302,20 @@ Scene parse_scene(const json& j) {
   return s;
 }
 
+void check_json_depth(const json& j, const std::string& what) {
+  // Iterative: the check must not recurse as deep as the document.
+  std::vector<std::pair<const json*, int>> todo{{&j, 1}};
+  while (!todo.empty()) {
+    const auto [v, d] = todo.back();
+    todo.pop_back();
+    if (!v->is_structured()) continue;
+    if (d > kMaxJsonDepth)
+      throw SceneError("", what + " is nested deeper than " + std::to_string(kMaxJsonDepth) +
+                               " levels; allowed at most " + std::to_string(kMaxJsonDepth));
+    for (const auto& c : *v) todo.emplace_back(&c, d + 1);
+  }
+}
+
 json read_json_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw SceneError("", "cannot open '" + path + "'");
@@ -307,11 +324,14 @@ json read_json_file(const std::string& path) {
   const std::string text = ss.str();
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw SceneError("", "'" + path + "' is empty");
+  json j;
   try {
-    return json::parse(text);
+    j = json::parse(text);
   } catch (const json::exception& e) {
     throw SceneError("", "'" + path + "' is not valid JSON: " + e.what());
   }
+  check_json_depth(j, "'" + path + "'");
+  return j;
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -381,6 +401,11 @@ json scene_to_json(const Scene& s) {
   j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
   // Written only when used, so scenes without them keep their run identity.
   if (s.jitter > 0) j["geometry"]["jitter"] = s.jitter, j["geometry"]["seed"] = s.seed;
+  // Written only when set, so that scenes from before the guards keep their
+  // identity (run hashes) at the default bounds.
+  if (const json st = params_to_json(s.stability);
+      st != params_to_json(with_defaults<StabilitySpec>()))
+    j["stability"] = st;
   j["time"] = params_to_json(s.time);
   if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
   if (s.sessile_probe) j["probes"]["sessile"] = params_to_json(*s.sessile_probe);

@@ -1,0 +1,133 @@
+// Crash safety end to end (issue 9, part 6): `dca study` killed with SIGKILL
+// at random moments and resumed with the same command each time stores every
+// run exactly once, and the store then holds bit-for-bit the results of an
+// uninterrupted study (same inputs, same thread count).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "tests/process_helpers.hpp"
+#include "tests/temp_path.hpp"
+
+using nlohmann::json;
+using namespace dca::test;
+
+namespace {
+
+// Everything a run's results are, by hash: the record without its timings,
+// and every sample and the snapshot as stored (text of the exact values).
+std::map<std::string, std::string> results_by_hash(const std::string& path) {
+  dca::db::Database db(path, 1000, true);
+  std::map<std::string, std::string> out;
+  dca::db::Statement runs(db,
+                          "SELECT id, hash, termination, detail, steps, t_end, particles, "
+                          "summary_json, warnings_json FROM runs");
+  while (runs.step()) {
+    std::ostringstream s;
+    s.precision(17);
+    const std::int64_t id = runs.column_int(0);
+    for (int c = 2; c <= 8; ++c) s << runs.column_text(c) << '|';
+    dca::db::Statement smp(db,
+                           "SELECT seq, t, step, theta_mean, ca, gamma, data_json FROM samples "
+                           "WHERE run_id = ? ORDER BY seq");
+    smp.bind(1, id);
+    while (smp.step()) {
+      s << '\n' << smp.column_int(0) << ' ' << smp.column_double(1) << ' ' << smp.column_int(2);
+      for (int c = 3; c <= 5; ++c) s << ' ' << smp.column_double(c);
+      s << ' ' << smp.column_text(6);
+    }
+    dca::db::Statement snap(db,
+                            "SELECT t, n, hex(x), hex(y), hex(phase) FROM snapshots "
+                            "WHERE run_id = ?");
+    snap.bind(1, id);
+    if (snap.step())
+      s << "\nsnapshot " << snap.column_double(0) << ' ' << snap.column_int(1) << ' '
+        << snap.column_text(2) << snap.column_text(3) << snap.column_text(4);
+    out[runs.column_text(1)] = s.str();
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Study: killed at random moments and resumed each time, it equals an uninterrupted study",
+          "[study][crash]") {
+  // Two short runs and four of about a second each, one at a time on 1 thread.
+  json spec = {
+      {"name", "random_kills"},
+      {"scene", std::string(DCA_SOURCE_DIR) + "/scenes/free_droplet_quick.json"},
+      {"set", {{"geometry.blocks", json::array({{{"phase", "liquid"}, {"cells", {12, 12}}}})}}},
+      {"stop", {{"steady", nullptr}}},
+      {"vary", {{{"param", "time.t_max"}, {"values", {0.002, 0.003, 0.05, 0.051, 0.052, 0.053}}}}}};
+  TempPath ref_db, db, spec_file(".json");
+  write_file(spec_file.str(), spec.dump());
+  auto command = [&](const TempPath& store) {
+    return std::vector<std::string>{DCA_EXE,  "study", spec_file.str(), "--db", store.str(),
+                                    "--jobs", "1",     "--threads",     "1",    "-q"};
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(wait_exit(spawn(command(ref_db))) == 0);
+  const double ref_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Random moments from process start to 90 % of what an uninterrupted study
+  // would still need (some land before the store exists or while it is
+  // created); the seed is printed
+  // so that a failure can be replayed with DCA_CRASH_SEED.
+  const char* seed_env = std::getenv("DCA_CRASH_SEED");
+  const unsigned seed =
+      seed_env ? static_cast<unsigned>(std::stoul(seed_env)) : std::random_device{}();
+  INFO("DCA_CRASH_SEED=" << seed << ", uninterrupted study " << ref_wall << " s");
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> moment(0.0, 0.9 * ref_wall);
+  int kills = 0, finished = 0;
+  std::vector<std::int64_t> stored_after_kill;
+  for (int attempt = 0; attempt < 6 && !finished; ++attempt) {
+    const pid_t pid = spawn(command(db));
+    REQUIRE(pid > 0);
+    // Scaled by the share of runs left, so that later kills still land.
+    const double left = 1.0 - static_cast<double>(stored_runs(db.str())) / 6.0;
+    std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng) * std::max(0.2, left)));
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      REQUIRE(WIFEXITED(status));
+      REQUIRE(WEXITSTATUS(status) == 0);
+      finished = 1;
+      break;
+    }
+    kill(pid, SIGKILL);
+    REQUIRE(wait_exit(pid) == -SIGKILL);
+    ++kills;
+    stored_after_kill.push_back(stored_runs(db.str()));
+    if (std::filesystem::exists(db.str())) {
+      dca::db::Store store(db.str());
+      CHECK(integrity(store) == "ok");
+    }
+  }
+  std::string progress;
+  for (auto n : stored_after_kill) progress += std::to_string(n) + " ";
+  INFO(kills << " kills; runs stored after each: " << progress);
+  CHECK(kills >= 1);
+  if (!finished) REQUIRE(wait_exit(spawn(command(db))) == 0);
+
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  CHECK(store.run_count() == 6);
+  CHECK(scalar(store, "SELECT count(DISTINCT hash) FROM runs") == 6);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 6);
+  CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+        0);
+  const auto got = results_by_hash(db.str()), want = results_by_hash(ref_db.str());
+  REQUIRE(got.size() == want.size());
+  for (const auto& [hash, text] : want) {
+    INFO("run " << hash);
+    REQUIRE(got.count(hash));
+    CHECK(got.at(hash) == text);
+  }
+}
