@@ -25,6 +25,15 @@ set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
 add_test(NAME "Stability: dca selftest --hard --quick meets every expectation"
          COMMAND dca selftest --hard --quick -q --threads 1)
 
+add_test(NAME "CLI: dca selftest names an unknown case and lists the known ones"
+         COMMAND dca selftest --hard --case no_such_case -q)
+set_tests_properties("CLI: dca selftest names an unknown case and lists the known ones" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--case: unknown case 'no_such_case'; known: tube_advancing")
+add_test(NAME "CLI: a thread count out of range names the flag and the range"
+         COMMAND dca run ${PROJECT_SOURCE_DIR}/scenes/free_droplet_quick.json --threads 5000)
+set_tests_properties("CLI: a thread count out of range names the flag and the range" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--threads: Value 5000 not in range 0 to 1024")
+
 # The study tests start dca itself (a killed study, two processes on one store).
 add_dependencies(dca_tests dca)
 target_compile_definitions(dca_tests PRIVATE DCA_EXE="$<TARGET_FILE:dca>")
