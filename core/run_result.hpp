@@ -52,14 +52,21 @@ inline bool is_failure(Termination t) {
          t == Termination::dt_collapsed || t == Termination::refused;
 }
 
-// The stored termination names of is_failure() (the store keeps a run's
-// termination as text).
-inline bool is_failure_name(const std::string& name) {
-  for (Termination t :
-       {Termination::unstable_nan, Termination::escaped_domain, Termination::penetration,
-        Termination::density_error, Termination::dt_collapsed})
-    if (name == to_string(t)) return true;
+inline constexpr Termination kTerminations[] = {
+    Termination::time_limit,    Termination::steady,         Termination::step_limit,
+    Termination::unstable_nan,  Termination::escaped_domain, Termination::penetration,
+    Termination::density_error, Termination::dt_collapsed,   Termination::refused};
+
+// A termination from its stored name (the store keeps it as text); false for
+// a name this dca does not know.
+inline bool termination_from_name(const std::string& name, Termination& out) {
+  for (Termination t : kTerminations)
+    if (name == to_string(t)) return out = t, true;
   return false;
+}
+inline bool is_failure_name(const std::string& name) {
+  Termination t{};
+  return termination_from_name(name, t) && is_failure(t);
 }
 
 struct Sample {

@@ -34,7 +34,7 @@ matplotlib.rcParams["figure.dpi"] = 100
 matplotlib.rcParams["font.size"] = 9
 np.seterr(all="ignore")  # NaN is the "missing" value throughout; it is filtered explicitly
 
-FAILED = ("unstable_nan", "escaped_domain", "penetration")
+FAILED = ("unstable_nan", "escaped_domain", "penetration", "density_error", "dt_collapsed", "refused")
 PAPER_B = {"advancing": 0.531, "receding": 0.406}  # Bao et al., eta* = 0.003 Pa s
 PAPER_B_ETA = 0.003
 MAX_ROWS = 30

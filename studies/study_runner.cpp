@@ -29,11 +29,9 @@ json finite_or_null(double v) {
 }
 
 core::Termination termination_from(const std::string& s) {
-  using T = core::Termination;
-  for (T t : {T::time_limit, T::steady, T::step_limit, T::unstable_nan, T::escaped_domain,
-              T::penetration})
-    if (s == core::to_string(t)) return t;
-  return T::time_limit;
+  core::Termination t = core::Termination::time_limit;
+  core::termination_from_name(s, t);
+  return t;
 }
 
 // A stored run as the result a fresh run would have returned (without samples).

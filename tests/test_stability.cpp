@@ -104,3 +104,15 @@ TEST_CASE("Stability: the suite classifies a refused, a diagnosed and a bounded 
   opt.only = {"no_such_case"};
   CHECK_THROWS_WITH(dca::studies::run_hard_cases(opt), Catch::Contains("known: tube_advancing"));
 }
+
+TEST_CASE("Stability: every termination reads back from its stored name", "[stability]") {
+  for (const Termination t : dca::core::kTerminations) {
+    Termination back = Termination::steady;
+    INFO(dca::core::to_string(t));
+    CHECK(dca::core::termination_from_name(dca::core::to_string(t), back));
+    CHECK(back == t);
+    CHECK(dca::core::is_failure_name(dca::core::to_string(t)) == dca::core::is_failure(t));
+  }
+  Termination t{};
+  CHECK_FALSE(dca::core::termination_from_name("exploded", t));
+}

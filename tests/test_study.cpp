@@ -262,6 +262,7 @@ TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stor
   const auto r4 = run_study(plan_of(bad, &store), store, opt);
   CHECK(r4.reused == 1);
   CHECK(r4.ran == 0);
+  CHECK(r4.outcomes[0].result.reason == dca::core::Termination::refused);
   CHECK(store.run_count() == 4);
 }
 
