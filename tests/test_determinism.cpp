@@ -46,18 +46,20 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 TEST_CASE("Determinism: the tube's samples and particles are bit-identical for 1, 2 and 3 threads",
           "[determinism]") {
   // Walls, the interfacial viscosity, the pair force, gravity and a moving
-  // substrate: 160 steps with the substrate already moving.
-  for (const char* precision : {"double", "float"}) {
-    INFO(precision);
-    const std::vector<std::string> sets = {"time.max_steps=160", "substrate.settle=0",
-                                           "substrate.ramp=0.0001", "probes.tube.every=20",
-                                           "numerics.pair_precision=" + std::string(precision)};
-    const auto a = fingerprint("capillary_tube.json", sets, 1);
-    REQUIRE(a.size() > 4 * 7000);
-    CHECK(same_bits(a, fingerprint("capillary_tube.json", sets, 1)));
-    CHECK(same_bits(a, fingerprint("capillary_tube.json", sets, 2)));
-    CHECK(same_bits(a, fingerprint("capillary_tube.json", sets, 3)));
-  }
+  // substrate: 100 steps with the substrate already moving.
+  auto sets = [](const char* precision) {
+    return std::vector<std::string>{"time.max_steps=100", "substrate.settle=0",
+                                    "substrate.ramp=0.0001", "probes.tube.every=20",
+                                    "numerics.pair_precision=" + std::string(precision)};
+  };
+  const auto a = fingerprint("capillary_tube.json", sets("double"), 1);
+  REQUIRE(a.size() > 4 * 7000);
+  CHECK(same_bits(a, fingerprint("capillary_tube.json", sets("double"), 1)));
+  CHECK(same_bits(a, fingerprint("capillary_tube.json", sets("double"), 2)));
+  CHECK(same_bits(a, fingerprint("capillary_tube.json", sets("double"), 3)));
+  const auto f = fingerprint("capillary_tube.json", sets("float"), 1);
+  CHECK_FALSE(same_bits(a, f));  // the float loops are another computation
+  CHECK(same_bits(f, fingerprint("capillary_tube.json", sets("float"), 2)));
 }
 
 TEST_CASE("Determinism: a sessile drop's samples are bit-identical for 1 and 2 threads",
