@@ -43,6 +43,21 @@ if(DCA_NATIVE AND DCA_HAS_MARCH_NATIVE)
   endif()
 endif()
 
+# Sanitizers for everything built here (scripts/sanitize.sh, tests/fuzz/README.md),
+# e.g. -DDCA_SANITIZE=address,undefined; empty: none.
+set(DCA_SANITIZE "" CACHE STRING "Sanitizers for every target (-fsanitize=...), e.g. address,undefined")
+if(DCA_SANITIZE)
+  add_compile_options(-fsanitize=${DCA_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${DCA_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # clang does not vectorise the instrumented "omp simd" pair loops and says so
+    # per loop; and it contracts a*b+c to an FMA by default, which GCC in ISO mode
+    # (-std=c++20, the Release build) does not.
+    add_compile_options(-Wno-pass-failed -ffp-contract=off)
+  endif()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(calibration)
 add_subdirectory(db)
@@ -60,4 +75,10 @@ if(DCA_BUILD_BENCH)
   if(benchmark_FOUND)
     add_subdirectory(bench)
   endif()
+endif()
+
+# libFuzzer targets for the scene, study and lab-CSV parsers (clang only).
+option(DCA_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang and DCA_SANITIZE)" OFF)
+if(DCA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -8,6 +8,9 @@ packages=(
   libsqlite3-dev sqlite3 nlohmann-json3-dev
   catch2 libcli11-dev libbenchmark-dev libomp-dev
   python3 python3-matplotlib
+  # The sanitizer build and the fuzz targets (scripts/sanitize.sh): clang with
+  # OpenMP (libomp-dev), the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer.
+  clang libclang-rt-14-dev llvm
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# ASan + UBSan (clang) build of dca, dca_tests and the fuzz targets in
+# ./build-asan; runs ctest there, less the long physics validations in
+# tests/sanitizer_skip.txt (--all: every test), then each fuzz target for
+# FUZZ_SECONDS (default 20) from its seed corpus and tests/fuzz/regressions.
+# Fails on a failing test, any sanitizer report (also from a dca process a test
+# starts) and any fuzz finding. tests/fuzz/README.md describes it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+all=0
+for a in "$@"; do
+  case "$a" in
+    --all) all=1 ;;
+    -h | --help)
+      sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+      exit 0
+      ;;
+    *)
+      echo "sanitize: unknown argument '$a' (allowed --all)" >&2
+      exit 2
+      ;;
+  esac
+done
+# shellcheck source=scripts/sanitizer_env.sh
+source scripts/sanitizer_env.sh
+fuzz_seconds=${FUZZ_SECONDS:-20}
+
+# Reports go to files, so that one from a process whose stderr a test captures
+# is not lost; any file there fails the run.
+reports=$PWD/$DCA_ASAN_BUILD/sanitizer-reports
+rm -rf "$reports"
+mkdir -p "$reports"
+check_reports() {
+  if compgen -G "$reports/*" >/dev/null; then
+    for f in "$reports"/*; do
+      echo "---- $f" >&2
+      cat "$f" >&2
+    done
+    echo "sanitize: FAILED: sanitizer reports in $reports ($1)" >&2
+    exit 1
+  fi
+}
+
+start=$SECONDS
+fuzz_bins=()
+for t in "${DCA_FUZZ_TARGETS[@]}"; do fuzz_bins+=("fuzz_$t"); done
+ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
+  dca_asan_build dca dca_tests "${fuzz_bins[@]}"
+check_reports "build"
+echo "sanitize: build $((SECONDS - start)) s"
+
+start=$SECONDS
+skip=()
+if [ "$all" -eq 0 ]; then
+  # tests/sanitizer_skip.txt: one ctest regex per line, then " # reason".
+  regex=$(sed -e 's/[[:space:]]#.*$//' -e '/^#/d' -e '/^[[:space:]]*$/d' tests/sanitizer_skip.txt | paste -sd '|')
+  [ -n "$regex" ] && skip=(-E "$regex")
+fi
+status=0
+ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
+  ctest --test-dir "$DCA_ASAN_BUILD" --output-on-failure -j "$(nproc)" --timeout 1200 "${skip[@]}" || status=$?
+check_reports "ctest"
+if [ "$status" -ne 0 ]; then
+  echo "sanitize: FAILED: ctest under ASan + UBSan" >&2
+  exit "$status"
+fi
+echo "sanitize: ctest $((SECONDS - start)) s"
+
+# Each target from a copy of its seeds (the repo's corpus stays as it is) plus
+# the saved regressions; findings are kept in build-asan/fuzz-findings.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+findings=$PWD/$DCA_ASAN_BUILD/fuzz-findings
+for t in "${DCA_FUZZ_TARGETS[@]}"; do
+  start=$SECONDS
+  mkdir -p "$work/$t" "$work/$t-tmp" "tests/fuzz/regressions/$t"
+  cp -R "tests/fuzz/corpus/$t/." "$work/$t/"
+  if ! TMPDIR="$work/$t-tmp" "$DCA_ASAN_BUILD/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="tests/fuzz/$t.dict" \
+    -artifact_prefix="$work/$t-" "$work/$t" "tests/fuzz/regressions/$t" >"$work/$t.log" 2>&1; then
+    tail -n 60 "$work/$t.log" >&2
+    mkdir -p "$findings"
+    cp "$work/$t".log "$findings/" 2>/dev/null || true
+    for f in "$work/$t"-crash-* "$work/$t"-leak-* "$work/$t"-timeout-* "$work/$t"-oom-*; do
+      [ -e "$f" ] && cp "$f" "$findings/"
+    done
+    echo "sanitize: FAILED: fuzz_$t found a problem; input and log in $findings" >&2
+    exit 1
+  fi
+  stats=$(grep -E "^stat::(number_of_executed_units|new_units_added)" "$work/$t.log" | sed 's/^stat:://' | paste -sd ' ')
+  cov=$(grep -E "^#[0-9]+[[:space:]]+DONE" "$work/$t.log" | tail -1 | grep -oE "cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9]+[a-zA-Z]*" || true)
+  echo "sanitize: fuzz_$t $((SECONDS - start)) s: $stats $cov"
+done
+echo "sanitize: no findings"
