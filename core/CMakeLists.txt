@@ -19,6 +19,7 @@ add_library(dca_core
   simulation.cpp
   simulation_probes.cpp
   simulation_solids.cpp
+  simulation_guards.cpp
   run.cpp
   vtk_writer.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
