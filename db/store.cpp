@@ -234,10 +234,10 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
       int k = 5;
       for (const auto& n : named_columns()) {
         std::optional<double> v;
-        for (const auto& [key, val] : smp.values)
-          if (std::find_if(n.keys.begin(), n.keys.end(), [&](const char* x) { return key == x; }) !=
-              n.keys.end())
-            v = val;
+        for (const auto& kv : smp.values)
+          if (std::find_if(n.keys.begin(), n.keys.end(),
+                           [&](const char* x) { return kv.first == x; }) != n.keys.end())
+            v = kv.second;
         si.bind(k++, v);
       }
       si.bind(k++, values_json(smp.values));

@@ -55,10 +55,11 @@ std::string deep(int levels, const std::string& leaf) {
   return std::string(levels, '[') + leaf + std::string(levels, ']');
 }
 
-const std::string kJunk(
+// Binary junk with embedded NULs: the length comes from the array, not a count.
+constexpr char kJunkBytes[] =
     "\x7f"
-    "ELF\x02\x01\x01\x00\xff\xfe\x00\x13\x37 binary",
-    22);
+    "ELF\x02\x01\x01\x00\xff\xfe\x00\x13\x37 binary";
+const std::string kJunk(kJunkBytes, sizeof kJunkBytes - 1);
 
 }  // namespace
 
@@ -146,6 +147,9 @@ TEST_CASE("Bad input: lab CSV files that are empty, binary or mis-shaped name th
   CHECK_THAT(err("ca,theta_d\n1e-3,70,5\n"), Catch::Contains("lab.csv:2"));
 }
 
+// Needs the dca executable (dca_tests has it; the engine-free sanitizer test
+// binary does not).
+#ifdef DCA_EXE
 TEST_CASE("Bad input: dca refuses a bad spec, a non-SQLite file and a newer store, unchanged",
           "[study][errors][bad_input]") {
   TempPath store(".sqlite"), spec(".json"), bad(".json"), text(".sqlite");
@@ -178,3 +182,4 @@ TEST_CASE("Bad input: dca refuses a bad spec, a non-SQLite file and a newer stor
   dca::db::Database db(store.str(), 1000, true);
   CHECK(db.user_version() == 99);
 }
+#endif
