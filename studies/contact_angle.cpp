@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/simulation.hpp"
@@ -81,10 +82,27 @@ ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,
     throw std::runtime_error("contact-angle calibration: fewer than two runs gave an angle");
   res.fit = calibration::fit_linear(xs, ys);
   if (target_theta_deg) {
+    // cos(theta_s) rises with alpha2 (Bao et al. Fig. 4b); a line that does not
+    // rise by twice its standard error gives no alpha2 (see fit_surface_tension).
+    if (!(res.fit.slope > 2 * res.fit.slope_stderr)) {
+      std::ostringstream m;
+      m << "contact-angle calibration: cos(theta_s) does not rise with alpha2 over the "
+        << xs.size() << " measured points (slope " << res.fit.slope << " +- "
+        << res.fit.slope_stderr << " per J), so no alpha2 can be read off for the target "
+        << *target_theta_deg << " deg; use a wider alpha2 range or longer runs";
+      throw std::runtime_error(m.str());
+    }
     const double target_cos = std::cos(*target_theta_deg * std::numbers::pi / 180.0);
     res.alpha2_for_target = res.fit.invert(target_cos);
     // cos(theta) rises with alpha2 for a wetting law, so interpolate on it.
     res.alpha2_for_target_interp = calibration::monotone_inverse_of_points(xs, ys, target_cos);
+    if (!res.alpha2_for_target_interp && !(*res.alpha2_for_target >= 0)) {
+      std::ostringstream m;
+      m << "contact-angle calibration: the target " << *target_theta_deg
+        << " deg lies above every measured theta_s and the line gives alpha2 = "
+        << *res.alpha2_for_target << " J (allowed >= 0); use smaller alpha2 points";
+      throw std::runtime_error(m.str());
+    }
   }
   return res;
 }

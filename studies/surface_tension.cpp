@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/simulation.hpp"
@@ -78,8 +79,30 @@ SurfaceTensionResult fit_surface_tension(const std::string& scene,
     throw std::runtime_error("surface-tension calibration: fewer than two runs gave a gamma");
   res.fit = calibration::fit_linear(xs, ys);
   if (target_gamma) {
+    // gamma rises with alpha1 (Bao et al. Fig. 3b). A line that does not rise
+    // by at least twice its standard error is noise: its inverse, anywhere
+    // from -1 to 1 J, was once stored as a calibration.
+    if (!(res.fit.slope > 2 * res.fit.slope_stderr)) {
+      std::ostringstream m;
+      m << "surface-tension calibration: gamma does not rise with alpha1 over the " << xs.size()
+        << " measured points (slope " << res.fit.slope << " +- " << res.fit.slope_stderr
+        << " N/m per J, gamma " << *std::min_element(ys.begin(), ys.end()) << " .. "
+        << *std::max_element(ys.begin(), ys.end())
+        << " N/m), so no alpha1 can be read off for the target " << *target_gamma
+        << " N/m; use a wider alpha1 range, a larger droplet or longer runs";
+      throw std::runtime_error(m.str());
+    }
     res.alpha1_for_target = res.fit.invert(*target_gamma);
     res.alpha1_for_target_interp = calibration::monotone_inverse_of_points(xs, ys, *target_gamma);
+    if (!res.alpha1_for_target_interp && !(*res.alpha1_for_target > 0)) {
+      std::ostringstream m;
+      m << "surface-tension calibration: the target " << *target_gamma
+        << " N/m lies below every measured gamma (" << *std::min_element(ys.begin(), ys.end())
+        << " .. " << *std::max_element(ys.begin(), ys.end())
+        << " N/m) and the line gives alpha1 = " << *res.alpha1_for_target
+        << " J (allowed > 0); use smaller alpha1 points";
+      throw std::runtime_error(m.str());
+    }
   }
   return res;
 }

@@ -44,12 +44,14 @@ json small_spec(const std::string& name, double t_max = 0.002, int cells = 12) {
             {"geometry.blocks", json::array({{{"phase", "liquid"}, {"cells", {cells, cells}}}})}}}};
 }
 
-// A surface-tension calibration of three tiny droplets (alpha1 for 0.05 N/m).
+// A surface-tension calibration of three tiny droplets, alpha1 for 0.26 N/m
+// (their gamma rises from about 0.24 to 0.29 N/m over these points, with a
+// slope about five times its standard error, under GCC and clang alike).
 json tiny_calibration() {
   json st = small_spec("st", 0.004);
   st["type"] = "surface_tension";
-  st["vary"] = {{{"param", "alpha1"}, {"values", {1e-4, 3e-4, 5e-4}}}};
-  st["target"] = 0.05;
+  st["vary"] = {{{"param", "alpha1"}, {"values", {2e-4, 5e-4, 1e-3}}}};
+  st["target"] = 0.26;
   return st;
 }
 
@@ -67,12 +69,12 @@ double at(const Plan& p, std::size_t k, const std::string& dotted) {
   return j.get<double>();
 }
 
-// Two short runs, then four of about a second each (1 thread, no steady stop):
+// Two short runs, then four of about half a second each (1 thread, no steady stop):
 // a kill after the second lands inside the third.
 json crash_spec() {
   json spec = small_spec("crash");
   spec["stop"] = {{"steady", nullptr}};
-  spec["vary"] = {{{"param", "time.t_max"}, {"values", {0.002, 0.003, 0.05, 0.051, 0.052, 0.053}}}};
+  spec["vary"] = {{{"param", "time.t_max"}, {"values", {0.002, 0.003, 0.02, 0.021, 0.022, 0.023}}}};
   return spec;
 }
 
@@ -292,6 +294,27 @@ TEST_CASE("Study: calibrations are stored with their runs and read by later stud
   CHECK_THROWS_WITH(plan_of(sweep, &store), Catch::Contains("tube probe"));
 }
 
+TEST_CASE("Study: a calibration whose measured value does not follow the parameter is refused",
+          "[study]") {
+  // Over alpha1 = 1e-4 .. 5e-4 the tiny droplets' gamma stays at 0.24-0.25
+  // N/m: the line's slope is far below its standard error, and its inverse
+  // (anything from -0.7 to 0.4 J for a target of 0.05 N/m, depending on the
+  // compiler) was once stored as a calibration.
+  TempPath t;
+  dca::db::Store store(t.str());
+  json st = tiny_calibration();
+  st["vary"][0]["values"] = {1e-4, 3e-4, 5e-4};
+  st["target"] = 0.05;
+  const auto rep = run_study(plan_of(st, &store), store);
+  CHECK(rep.ran == 3);
+  CHECK(rep.calibration_id == 0);
+  CHECK_THAT(rep.calibration_error, Catch::Contains("gamma does not rise with alpha1") &&
+                                        Catch::Contains("wider alpha1 range"));
+  CHECK_FALSE(store.latest_calibration("surface_tension"));
+  // Every point's run is still stored (a wider sweep reuses them).
+  CHECK(store.run_count() == 3);
+}
+
 TEST_CASE("Parallelism: small runs one per core, large runs one at a time with all threads",
           "[study]") {
   auto p = choose_parallelism(10, 2, 0, 0, 500);
@@ -319,7 +342,7 @@ TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and r
   const pid_t pid = spawn(
       {DCA_EXE, "study", spec_file.str(), "--db", db.str(), "--jobs", "1", "--threads", "1", "-q"});
   REQUIRE(pid > 0);
-  // Kill it once two runs are stored, while the third (about a second) is in flight.
+  // Kill it once two runs are stored, while the third (about half a second) is in flight.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (stored_runs(db.str()) < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
