@@ -7,6 +7,17 @@ add_custom_target(dca_version_file
           -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DREPO=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+# The engine's headers (scene types, parameters, kernels, cell lists) and the
+# version, apart from the engine's compiled code: what reads and checks a scene
+# without running it (dca_scene_io, the study planner, the parsers' fuzz
+# targets and sanitizer tests) builds without the pair loops.
+add_library(dca_core_headers INTERFACE)
+target_include_directories(dca_core_headers INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dca_core_headers INTERFACE Eigen3::Eigen)
+add_library(dca_version ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+add_dependencies(dca_version dca_version_file)
+target_link_libraries(dca_version PUBLIC dca_core_headers)
+
 add_library(dca_core
   forces/pair_force.cpp
   probes/circle_fit.cpp
@@ -21,15 +32,12 @@ add_library(dca_core
   simulation_solids.cpp
   simulation_guards.cpp
   run.cpp
-  vtk_writer.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
-add_dependencies(dca_core dca_version_file)
-target_include_directories(dca_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dca_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+  vtk_writer.cpp)
+target_link_libraries(dca_core PUBLIC dca_core_headers dca_version OpenMP::OpenMP_CXX)
 
 # scene_io: scene JSON <-> typed Scene, with validation by JSON path.
 add_library(dca_scene_io scene_io/scene_json.cpp scene_io/overrides.cpp)
-target_link_libraries(dca_scene_io PUBLIC dca_core nlohmann_json::nlohmann_json)
+target_link_libraries(dca_scene_io PUBLIC dca_core_headers nlohmann_json::nlohmann_json)
 # The pair loops compute every force in every lane and select (cond ? f : 0);
 # without this GCC refuses to speculate divisions in float and leaves the loop
 # scalar. No trap handlers are installed, so results are unchanged.

@@ -1,26 +1,34 @@
 #!/usr/bin/env bash
-# ASan + UBSan (clang) build of dca, dca_tests and the fuzz targets in
-# ./build-asan; runs ctest there, less the long physics validations in
-# tests/sanitizer_skip.txt (--all: every test), then each fuzz target for
+# ASan + UBSan (clang) builds and their tests, then each fuzz target for
 # FUZZ_SECONDS (default 20) from its seed corpus and tests/fuzz/regressions.
+#   (no flag)    dca, dca_tests and the fuzz targets in ./build-asan; ctest less
+#                the long physics validations in tests/sanitizer_skip.txt
+#   --all        the same with every test
+#   --ci         what CI runs (scripts/test.sh): the engine-free sanitizer tests
+#                (label sanitizer_ci: parsers, bad input, store, fits, neighbour
+#                search) and the fuzz targets, in ./build-asan-ci
+#   --fuzz-only  build and run the fuzz targets only
 # Fails on a failing test, any sanitizer report (also from a dca process a test
 # starts) and any fuzz finding. tests/fuzz/README.md describes it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-all=0
+mode=default
 for a in "$@"; do
   case "$a" in
-    --all) all=1 ;;
+    --all) mode=all ;;
+    --ci) mode=ci ;;
+    --fuzz-only) mode=fuzz_only ;;
     -h | --help)
-      sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+      sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *)
-      echo "sanitize: unknown argument '$a' (allowed --all)" >&2
+      echo "sanitize: unknown argument '$a' (allowed --all, --ci, --fuzz-only)" >&2
       exit 2
       ;;
   esac
 done
+[ "$mode" = ci ] && export SANITIZE_BUILD_DIR=${SANITIZE_BUILD_DIR:-build-asan-ci}
 # shellcheck source=scripts/sanitizer_env.sh
 source scripts/sanitizer_env.sh
 fuzz_seconds=${FUZZ_SECONDS:-20}
@@ -44,40 +52,61 @@ check_reports() {
 start=$SECONDS
 fuzz_bins=()
 for t in "${DCA_FUZZ_TARGETS[@]}"; do fuzz_bins+=("fuzz_$t"); done
+case "$mode" in
+  ci) targets=(dca_sanitizer_tests "${fuzz_bins[@]}") ;;
+  fuzz_only) targets=("${fuzz_bins[@]}") ;;
+  *) targets=(dca dca_tests "${fuzz_bins[@]}") ;;
+esac
 ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
-  dca_asan_build dca dca_tests "${fuzz_bins[@]}"
+  dca_asan_build "${targets[@]}"
 check_reports "build"
 echo "sanitize: build $((SECONDS - start)) s"
 
-start=$SECONDS
-skip=()
-if [ "$all" -eq 0 ]; then
-  # tests/sanitizer_skip.txt: one ctest regex per line, then " # reason".
-  regex=$(sed -e 's/[[:space:]]#.*$//' -e '/^#/d' -e '/^[[:space:]]*$/d' tests/sanitizer_skip.txt | paste -sd '|')
-  [ -n "$regex" ] && skip=(-E "$regex")
+if [ "$mode" != fuzz_only ]; then
+  start=$SECONDS
+  select=()
+  if [ "$mode" = ci ]; then
+    select=(-L sanitizer_ci)
+  elif [ "$mode" = default ]; then
+    # tests/sanitizer_skip.txt: one ctest regex per line, then " # reason".
+    regex=$(sed -e 's/[[:space:]]#.*$//' -e '/^#/d' -e '/^[[:space:]]*$/d' tests/sanitizer_skip.txt | paste -sd '|')
+    [ -n "$regex" ] && select=(-E "$regex")
+  fi
+  status=0
+  ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
+    ctest --test-dir "$DCA_ASAN_BUILD" --output-on-failure -j "$(nproc)" --timeout 1200 "${select[@]}" || status=$?
+  check_reports "ctest"
+  if [ "$status" -ne 0 ]; then
+    echo "sanitize: FAILED: ctest under ASan + UBSan" >&2
+    exit "$status"
+  fi
+  echo "sanitize: ctest $((SECONDS - start)) s"
 fi
-status=0
-ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
-  ctest --test-dir "$DCA_ASAN_BUILD" --output-on-failure -j "$(nproc)" --timeout 1200 "${skip[@]}" || status=$?
-check_reports "ctest"
-if [ "$status" -ne 0 ]; then
-  echo "sanitize: FAILED: ctest under ASan + UBSan" >&2
-  exit "$status"
-fi
-echo "sanitize: ctest $((SECONDS - start)) s"
 
 # Each target from a copy of its seeds (the repo's corpus stays as it is) plus
-# the saved regressions; findings are kept in build-asan/fuzz-findings.
+# the saved regressions, all three at once (FUZZ_SECONDS of wall time each,
+# sharing the cores); findings are kept in build-asan/fuzz-findings.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 findings=$PWD/$DCA_ASAN_BUILD/fuzz-findings
-for t in "${DCA_FUZZ_TARGETS[@]}"; do
-  start=$SECONDS
+fuzz_one() {
+  local t=$1
   mkdir -p "$work/$t" "$work/$t-tmp" "tests/fuzz/regressions/$t"
   cp -R "tests/fuzz/corpus/$t/." "$work/$t/"
-  if ! TMPDIR="$work/$t-tmp" "$DCA_ASAN_BUILD/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" \
+  TMPDIR="$work/$t-tmp" "$DCA_ASAN_BUILD/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="tests/fuzz/$t.dict" \
-    -artifact_prefix="$work/$t-" "$work/$t" "tests/fuzz/regressions/$t" >"$work/$t.log" 2>&1; then
+    -artifact_prefix="$work/$t-" "$work/$t" "tests/fuzz/regressions/$t" >"$work/$t.log" 2>&1
+}
+start=$SECONDS
+pids=()
+for t in "${DCA_FUZZ_TARGETS[@]}"; do
+  fuzz_one "$t" &
+  pids+=("$!")
+done
+failed=0
+for k in "${!DCA_FUZZ_TARGETS[@]}"; do
+  t=${DCA_FUZZ_TARGETS[$k]}
+  if ! wait "${pids[$k]}"; then
     tail -n 60 "$work/$t.log" >&2
     mkdir -p "$findings"
     cp "$work/$t".log "$findings/" 2>/dev/null || true
@@ -85,10 +114,12 @@ for t in "${DCA_FUZZ_TARGETS[@]}"; do
       [ -e "$f" ] && cp "$f" "$findings/"
     done
     echo "sanitize: FAILED: fuzz_$t found a problem; input and log in $findings" >&2
-    exit 1
+    failed=1
+    continue
   fi
-  stats=$(grep -E "^stat::(number_of_executed_units|new_units_added)" "$work/$t.log" | sed 's/^stat:://' | paste -sd ' ')
+  stats=$(grep -E "^stat::(number_of_executed_units|new_units_added)" "$work/$t.log" | sed -e 's/^stat:://' -e 's/:[[:space:]]*/=/' | paste -sd ' ')
   cov=$(grep -E "^#[0-9]+[[:space:]]+DONE" "$work/$t.log" | tail -1 | grep -oE "cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9]+[a-zA-Z]*" || true)
-  echo "sanitize: fuzz_$t $((SECONDS - start)) s: $stats $cov"
+  echo "sanitize: fuzz_$t: $stats $cov"
 done
-echo "sanitize: no findings"
+[ "$failed" -eq 0 ] || exit 1
+echo "sanitize: fuzzing $((SECONDS - start)) s, no findings"

@@ -1,8 +1,11 @@
 # studies: procedures that need simulations: the calibrations, study specs,
 # planning (products, links, hashes), and running against the store.
-add_library(dca_studies surface_tension.cpp contact_angle.cpp calibration_json.cpp sha256.cpp
-            study_spec.cpp planner.cpp study_runner.cpp tube_fits.cpp
+# dca_study_plan: specs, planning and hashes, which read scenes but run none
+# (so the spec parser's fuzz target and sanitizer tests build without the engine).
+add_library(dca_study_plan study_spec.cpp planner.cpp sha256.cpp calibration_json.cpp)
+target_include_directories(dca_study_plan PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dca_study_plan PUBLIC dca_scene_io dca_db dca_version)
+add_library(dca_studies surface_tension.cpp contact_angle.cpp study_runner.cpp tube_fits.cpp
             eta_star_inversion.cpp stability_suite.cpp)
-target_include_directories(dca_studies PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dca_studies PUBLIC dca_core dca_scene_io dca_calibration dca_db
-                      OpenMP::OpenMP_CXX)
+target_link_libraries(dca_studies PUBLIC dca_study_plan dca_core dca_scene_io dca_calibration
+                      dca_db OpenMP::OpenMP_CXX)

@@ -7,7 +7,12 @@ add_executable(dca_tests main.cpp ${DCA_TEST_SOURCES})
 target_include_directories(dca_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dca_tests PRIVATE dca_studies dca_scene_io Catch2::Catch2)
 target_compile_definitions(dca_tests PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(dca_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# Test cases tagged [long] (the physics validations of a minute or more here)
+# get the ctest label "long": scripts/test.sh (CI) leaves them out, --long runs
+# them (README "Tests").
+catch_discover_tests(dca_tests TEST_SPEC "~[long]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+catch_discover_tests(dca_tests TEST_SPEC "[long]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     PROPERTIES LABELS long)
 
 # dca bench: the --json rows carry the documented keys; bad options are refused.
 add_test(NAME "CLI: dca bench --json gives rows with the documented keys"
@@ -103,3 +108,21 @@ add_test(NAME "Report: dca report's page renders in headless Chromium with every
                  ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
 set_tests_properties("Report: dca report's page renders in headless Chromium with every image loaded"
   PROPERTIES SKIP_RETURN_CODE 77)
+
+# The CI-sized sanitizer tests (scripts/sanitize.sh --ci, called by
+# scripts/test.sh): the tests of what reads and stores users' input (scene,
+# study and lab-CSV parsers, bad input, the SQLite store, the fits) and of the
+# neighbour search, in a binary that does not link the engine, so that CI can
+# afford its ASan + UBSan build beside the Release one. ctest label
+# "sanitizer_ci". The whole suite under the sanitizers: scripts/sanitize.sh.
+if(DCA_SANITIZE)
+  add_executable(dca_sanitizer_tests main.cpp test_bad_input.cpp test_cell_list.cpp
+                 test_database.cpp test_store.cpp test_linear_fit.cpp test_power_law.cpp
+                 test_pair_laws.cpp ${PROJECT_SOURCE_DIR}/core/forces/pair_force.cpp)
+  target_include_directories(dca_sanitizer_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(dca_sanitizer_tests PRIVATE dca_study_plan dca_calibration dca_db
+                        dca_scene_io Catch2::Catch2)
+  target_compile_definitions(dca_sanitizer_tests PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(dca_sanitizer_tests TEST_PREFIX "sanitizer: "
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
+endif()

@@ -43,7 +43,8 @@ TEST_CASE("FreeDroplet: a 2:1 block flows into a circle", "[droplet][physics]") 
   CHECK(end.gamma > 0);
 }
 
-TEST_CASE("FreeDroplet: gamma agrees between two droplet sizes within 10%", "[droplet][physics]") {
+TEST_CASE("FreeDroplet: gamma agrees between two droplet sizes within 10%",
+          "[droplet][physics][long]") {
   // Young-Laplace gamma = P_bulk R must be a material property, not a size effect.
   // 30 and 40 across: both keep a bulk region (R > 2 force ranges). Smaller
   // drops show the size effect more (24 vs 36: 9.6%, measured).
@@ -59,7 +60,8 @@ TEST_CASE("FreeDroplet: gamma agrees between two droplet sizes within 10%", "[dr
   CHECK(large.summary.at("shape_error") < 0.02);
 }
 
-TEST_CASE("FreeDroplet: gamma rises with alpha1 over the paper's range", "[droplet][physics]") {
+TEST_CASE("FreeDroplet: gamma rises with alpha1 over the paper's range",
+          "[droplet][physics][long]") {
   // Bao et al. Fig. 3b: gamma grows with alpha1 from 2e-5 to 5.5e-4 J. A strictly
   // increasing gamma(alpha1) is what makes the calibration invertible.
   // 30 x 30 is the quick calibration's droplet; at 24 x 24 (R = 1.5 force ranges)
@@ -87,7 +89,7 @@ TEST_CASE("FreeDroplet: gamma rises with alpha1 over the paper's range", "[dropl
 }
 
 TEST_CASE("FreeDroplet: gamma is linear in alpha1 with R^2 >= 0.99",
-          "[droplet][physics][!mayfail]") {
+          "[droplet][physics][long][!mayfail]") {
   // The issue's target. Measured not to hold for the default model (concave
   // curve); this case reports the R^2 on every run without failing CI.
   const auto res = dca::studies::calibrate_surface_tension(droplet(30, 30),

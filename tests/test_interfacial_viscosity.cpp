@@ -150,7 +150,8 @@ TEST_CASE("Overrides: eta_star and slip_length replace each other", "[interfacia
 // eta* = eta gives 175 um (3.5 L0): the bulk viscosity's support is cut at the
 // wall and the near-wall layer carries a steeper gradient, which Eq. 18 does not
 // include. Kept as targets, tagged [!mayfail].
-TEST_CASE("SlipChannel: measured slip length matches Eq. 18", "[interfacial][physics][!mayfail]") {
+TEST_CASE("SlipChannel: measured slip length matches Eq. 18",
+          "[interfacial][physics][long][!mayfail]") {
   for (double Ls : {1e-4, 0.0}) {
     const Scene s = load_scene(DCA_SOURCE_DIR "/scenes/slip_couette_coarse.json",
                                {"slip_length=" + std::to_string(Ls)});
@@ -167,7 +168,7 @@ TEST_CASE("SlipChannel: measured slip length matches Eq. 18", "[interfacial][phy
 }
 
 TEST_CASE("SlipChannel: a slip length that rises with the one set, zero shear at eta* = 0",
-          "[interfacial][physics]") {
+          "[interfacial][physics][long]") {
   std::vector<double> measured;
   for (double Ls : {0.0, 1e-4, 4e-4}) {
     const Scene s = load_scene(DCA_SOURCE_DIR "/scenes/slip_couette_coarse.json",

@@ -12,8 +12,9 @@ endif()
 
 # Coverage feedback from the libraries the parsers live in. dca_core (the
 # engine's pair loops) and dca_db are left uninstrumented: the parsers do not
-# reach them, and the sanitized test suite runs the engine at full speed.
-foreach(lib dca_scene_io dca_studies dca_calibration)
+# reach them (the targets link neither the engine nor dca_studies), and the
+# sanitized test suite runs the engine at full speed.
+foreach(lib dca_scene_io dca_study_plan dca_calibration)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -24,6 +25,6 @@ foreach(name scene study lab_csv)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_scene PRIVATE dca_scene_io)
-target_link_libraries(fuzz_study PRIVATE dca_studies dca_scene_io)
+target_link_libraries(fuzz_study PRIVATE dca_study_plan dca_scene_io)
 target_compile_definitions(fuzz_study PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_lab_csv PRIVATE dca_calibration)
