@@ -22,6 +22,14 @@ else()
 endif()
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# Distributed studies (studies/mpi_study.hpp): optional, so that a machine
+# without MPI still builds dca; `mpirun ... dca study` then says so.
+option(DCA_MPI "Build distributed studies on MPI when an MPI library is found" ON)
+if(DCA_MPI)
+  # dca calls MPI's C API (the C++ bindings are deprecated); FindMPI needs C on.
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt() that never sets errno: otherwise every sqrt in a pair loop is a branch

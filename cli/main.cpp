@@ -6,6 +6,7 @@
 
 #include "cli/verbs.hpp"
 #include "core/errors.hpp"
+#include "studies/mpi_study.hpp"
 
 using dca::cli::Common;
 
@@ -102,6 +103,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 256));
   study->add_flag("--plan", plan_only,
                   "list the planned runs and whether each is stored; run nothing");
+  double worker_timeout = 600;
+  study
+      ->add_option("--worker-timeout", worker_timeout,
+                   "under mpirun --enable-recovery: seconds of silence after which a worker "
+                   "rank is lost and its run goes to another")
+      ->check(CLI::Range(1.0, 1e7))
+      ->capture_default_str();
   add_common(study);
 
   dca::cli::FitArgs fa;
@@ -234,6 +242,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
+    // Under mpirun only a study is split across the ranks; anything else would
+    // run P times over.
+    if (dca::studies::mpi::launched_size() > 1 && !*study)
+      throw std::invalid_argument(
+          "started by mpirun with " + std::to_string(dca::studies::mpi::launched_size()) +
+          " ranks: only 'dca study' runs distributed; start other verbs without mpirun");
     if (*run) return dca::cli::cmd_run(scene_path, sets, samples_csv, gamma_from, c);
     if (*ca) {
       if (ca_alpha1 && !alpha1_from.empty())
@@ -248,7 +262,7 @@ int main(int argc, char** argv) {
     }
     if (*fpc) return dca::cli::cmd_force_profile(fp_scene, sets, c);
     if (*prm) return dca::cli::cmd_params(c);
-    if (*study) return dca::cli::cmd_study(spec_path, db_path, plan_only, jobs, c);
+    if (*study) return dca::cli::cmd_study(spec_path, db_path, plan_only, jobs, worker_timeout, c);
     if (*inv) return dca::cli::cmd_invert(ia, c);
     if (*fit) return dca::cli::cmd_fit(fa, c);
     if (*corr) return dca::cli::cmd_correlations(corr_theta, corr_range, corr_points, cox_ln, c);

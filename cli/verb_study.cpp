@@ -15,6 +15,7 @@
 #include "core/scene_io/scene_json.hpp"
 #include "core/version.hpp"
 #include "db/store.hpp"
+#include "studies/mpi_study.hpp"
 #include "studies/planner.hpp"
 #include "studies/study_runner.hpp"
 #include "studies/study_spec.hpp"
@@ -49,11 +50,26 @@ studies::StudyProgressFn study_progress(const std::string& name, bool enabled) {
       std::snprintf(b, sizeof b, " #%zu %.0f%%", r.index + 1, 100 * std::min(r.fraction, 1.0));
       running += b;
     }
+    // A distributed study: each worker rank's run (or idle / lost) instead.
+    if (!p.workers.empty()) {
+      running = "  workers";
+      for (const auto& w : p.workers) {
+        char b[48];
+        if (w.lost)
+          std::snprintf(b, sizeof b, " %d:lost", w.rank);
+        else if (w.run < 0)
+          std::snprintf(b, sizeof b, " %d:idle", w.rank);
+        else
+          std::snprintf(b, sizeof b, " %d:#%ld %.0f%%", w.rank, w.run + 1,
+                        100 * std::min(w.fraction, 1.0));
+        running += b;
+      }
+    }
     std::fprintf(stderr, "%s[study %s] runs %zu/%zu (%zu reused, %zu failed)%s%s  %s elapsed%s%s%s",
                  tty ? "\r" : "", name.c_str(), p.done, p.total, p.reused, p.failed,
-                 running.empty() ? "" : "  running", running.c_str(), minutes(p.wall_s).c_str(),
-                 p.eta_s >= 0 ? ", ETA " : "", p.eta_s >= 0 ? minutes(p.eta_s).c_str() : "",
-                 tty ? "      " : "\n");
+                 running.empty() || !p.workers.empty() ? "" : "  running", running.c_str(),
+                 minutes(p.wall_s).c_str(), p.eta_s >= 0 ? ", ETA " : "",
+                 p.eta_s >= 0 ? minutes(p.eta_s).c_str() : "", tty ? "      " : "\n");
     std::fflush(stderr);
   };
 }
@@ -108,7 +124,7 @@ void ensure_parent(const std::string& path) {
 }  // namespace
 
 json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, bool plan_only,
-                    int jobs, const Common& c, bool print) {
+                    int jobs, const Common& c, bool print, studies::RemoteExecutor* remote) {
   ensure_parent(db_path);
   db::Store store(db_path);
   const studies::Plan plan = studies::plan_study(spec, &store);
@@ -160,6 +176,7 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
   opt.jobs = jobs;
   opt.threads = static_cast<int>(c.threads);
   opt.progress = study_progress(spec.name, !c.quiet);
+  opt.remote = remote;
   if (!c.quiet)
     std::fprintf(stderr, "[study %s] %zu runs planned, database %s\n", spec.name.c_str(),
                  plan.runs.size(), db_path.c_str());
@@ -206,6 +223,12 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
     j["calibration_id"] = rep.calibration_id;
   }
   if (!rep.calibration_error.empty()) j["calibration_error"] = rep.calibration_error;
+  if (!rep.workers.empty()) {
+    json w = json::array();
+    for (const auto& x : rep.workers)
+      w.push_back({{"rank", x.rank}, {"host", x.host}, {"runs", x.runs_done}, {"lost", x.lost}});
+    j["workers"] = w;
+  }
   if (c.json_out || !print) return j;
 
   std::printf("study %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s (database %s)\n",
@@ -230,6 +253,13 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
                 (o.error.empty() || o.run_id ? headline(o.result) : o.error).c_str(),
                 point_text(plan.runs[k].point).c_str());
   }
+  if (!rep.workers.empty()) {
+    std::printf("worker ranks:");
+    for (const auto& w : rep.workers)
+      std::printf(" %d (%s) %zu run(s)%s", w.rank, w.host.c_str(), w.runs_done,
+                  w.lost ? " LOST" : "");
+    std::printf("\n");
+  }
   if (!rep.calibration_error.empty())
     std::printf("calibration: %s\n", rep.calibration_error.c_str());
   return j;
@@ -238,8 +268,40 @@ json run_study_spec(const studies::StudySpec& spec, const std::string& db_path, 
 // A suite spec ({"name", "description", "cost", "steps": [spec files]}) runs its
 // steps in order into one store, so a later step can use an earlier one's
 // calibration.
+namespace {
+// After a lost worker rank every run is stored and the summary printed; the
+// live workers are told to stop, and the job ends with exit code 3 (MPI
+// cannot finalize with a dead rank).
+void end_if_lost(studies::mpi::Session& mpi, std::unique_ptr<studies::RemoteExecutor>& remote) {
+  if (!studies::mpi::Session::lost_workers()) return;
+  remote.reset();
+  std::fprintf(stderr,
+               "[mpi] a worker rank was lost; its run went to another worker and every run "
+               "is stored. Ending the job (exit code 3): MPI cannot finalize with a dead rank\n");
+  mpi.abort_job(3);
+}
+}  // namespace
+
 int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
-              const Common& c) {
+              double worker_timeout_s, const Common& c) {
+  const int launched = studies::mpi::launched_size();
+  if (launched > 1 && !studies::mpi::built_with_mpi())
+    throw std::invalid_argument(
+        "started by mpirun with " + std::to_string(launched) +
+        " ranks, but this dca was built without MPI: install libopenmpi-dev and openmpi-bin "
+        "(scripts/setup.sh does) and rebuild, or run the study without mpirun");
+  // Rank 0 plans, stores and hands out runs; the other ranks only run them.
+  studies::mpi::Session mpi;
+  if (mpi.distributed() && mpi.rank() != 0) return studies::mpi::serve_runs(mpi);
+  if (mpi.distributed() && jobs > 0)
+    throw std::invalid_argument("--jobs: not with mpirun; each worker rank runs one run at a time");
+  std::unique_ptr<studies::RemoteExecutor> remote;
+  if (mpi.distributed())
+    remote = studies::mpi::make_dispatcher(mpi, static_cast<int>(c.threads),
+                                           studies::mpi::DispatchOptions{worker_timeout_s});
+  if (remote && !c.quiet)
+    std::fprintf(stderr, "[mpi] %d ranks: rank 0 keeps the store, %d worker rank(s) run\n",
+                 mpi.size(), mpi.size() - 1);
   json raw;
   try {
     raw = core::read_json_file(spec_path);
@@ -248,8 +310,9 @@ int cmd_study(const std::string& spec_path, const std::string& db_path, bool pla
   }
   if (!(raw.is_object() && raw.contains("steps"))) {
     const studies::StudySpec spec = studies::load_study_spec(spec_path);
-    const json j = run_study_spec(spec, db_path, plan_only, jobs, c, true);
+    const json j = run_study_spec(spec, db_path, plan_only, jobs, c, true, remote.get());
     if (c.json_out) std::cout << j.dump(2) << "\n";
+    end_if_lost(mpi, remote);
     if (plan_only) return 0;
     if (j.contains("calibration_error")) return 1;
     return j["failed"].get<std::size_t>() > 0 || j["unstable"].get<std::size_t>() > 0 ? 2 : 0;
@@ -289,7 +352,7 @@ int cmd_study(const std::string& spec_path, const std::string& db_path, bool pla
     std::fflush(stdout);
     json j;
     try {
-      j = run_study_spec(specs[k], db_path, plan_only, jobs, c, true);
+      j = run_study_spec(specs[k], db_path, plan_only, jobs, c, true, remote.get());
     } catch (const studies::SpecError& e) {
       // A later step may need a calibration an earlier step has not stored yet.
       if (!plan_only || specs[k].use_calibrations.empty()) throw;
@@ -320,6 +383,7 @@ int cmd_study(const std::string& spec_path, const std::string& db_path, bool pla
   else if (!plan_only)
     std::printf("\nsuite %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s\n",
                 out["study"].get<std::string>().c_str(), planned, reused, ran, failed, wall);
+  end_if_lost(mpi, remote);
   if (rc || plan_only) return rc;
   return failed + unstable > 0 ? 2 : 0;
 }

@@ -8,7 +8,8 @@
 
 namespace dca::studies {
 struct StudySpec;
-}
+class RemoteExecutor;
+}  // namespace dca::studies
 
 namespace dca::cli {
 
@@ -35,10 +36,12 @@ int cmd_params(const Common& c);
 
 // Plans and (unless plan_only) runs a study against the store at db_path;
 // returns the summary JSON, printing the table when `print` and not --json.
+// `remote`: the MPI dispatcher of a distributed study (rank 0), else null.
 nlohmann::json run_study_spec(const dca::studies::StudySpec& spec, const std::string& db_path,
-                              bool plan_only, int jobs, const Common& c, bool print);
+                              bool plan_only, int jobs, const Common& c, bool print,
+                              dca::studies::RemoteExecutor* remote = nullptr);
 int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
-              const Common& c);
+              double worker_timeout_s, const Common& c);
 struct FitArgs {
   std::string db, study, form = "plain", space = "linear";
   std::optional<double> eta_star, theta_s_adv, theta_s_rec;

@@ -11,6 +11,8 @@ packages=(
   # The sanitizer build and the fuzz targets (scripts/sanitize.sh): clang with
   # OpenMP (libomp-dev), the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer.
   clang libclang-rt-14-dev llvm
+  # Distributed studies (mpirun -n P dca study) and their tests.
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -34,8 +34,7 @@ core::Termination termination_from(const std::string& s) {
   return t;
 }
 
-// A stored run as the result a fresh run would have returned (without samples).
-core::RunResult result_from_record(const db::RunRecord& r) {
+core::RunResult result_from_record_impl(const db::RunRecord& r) {
   core::RunResult res;
   res.reason = termination_from(r.termination);
   res.detail = r.detail;
@@ -225,6 +224,55 @@ std::vector<bool> stored_runs(const Plan& plan, db::Store& store) {
   return out;
 }
 
+core::RunResult result_from_record(const db::RunRecord& r) {
+  return result_from_record_impl(r);
+}
+
+ExecutedRun execute_run(const PlannedRun& pr, int threads,
+                        const std::function<void(double)>& sim_time) {
+  ExecutedRun e;
+  RunOutcome& o = e.outcome;
+  core::Scene scene = pr.scene;
+  scene.threads = static_cast<unsigned>(threads);
+  const std::string started = db::utc_now();
+  try {
+    core::Simulation<2> sim(scene);
+    o.result = sim.run([&](const core::Progress& p) {
+      if (sim_time) sim_time(p.t);
+    });
+    // The report shows what a reused run would show: the stored summary.
+    o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
+    if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
+    e.record = record_of(pr, o.result, threads, started);
+    e.samples = samples_of(o.result);
+    e.snapshot = snapshot_of(sim.particles(), o.result.t);
+    o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
+    if (o.status == RunStatus::failed) o.error = e.record->termination + ": " + o.result.detail;
+    o.result.samples.clear();  // stored; the report keeps the summary
+  } catch (const core::SceneError& ex) {
+    // Deterministic: the same scene is refused again, so it is stored as a
+    // failed run (a resume reuses it instead of retrying forever).
+    o.status = RunStatus::failed;
+    o.error = ex.what();
+    o.result = core::RunResult{};
+    o.result.reason = core::Termination::refused;
+    o.result.detail = ex.what();
+    e.record = record_of(pr, o.result, threads, started);
+    e.samples.clear();
+    e.snapshot.reset();
+  } catch (const std::exception& ex) {
+    // Not stored: a rerun tries again.
+    o.status = RunStatus::failed;
+    o.error = ex.what();
+    e.record.reset();
+  }
+  return e;
+}
+
+double expected_sim_time(const core::Scene& s) {
+  return expected_end(s);
+}
+
 StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt) {
   const auto t0 = Clock::now();
   StudyReport rep;
@@ -240,7 +288,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       auto& o = rep.outcomes[k];
       o.status = RunStatus::reused;
       o.run_id = rec->id;
-      o.result = result_from_record(*rec);
+      o.result = result_from_record_impl(*rec);
       store.link_run(rep.study_id, rec->id, plan.runs[k].point.dump());
       ++rep.reused;
       if (rec->git_hash != core::git_hash()) ++rep.reused_other_build;
@@ -292,79 +340,74 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
   // Two locks: `mu` for the report and progress, `store_mu` for the store, so
   // a store write waiting on another process's lock does not stall the others.
   std::mutex store_mu;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t slot = next.fetch_add(1);
-      if (slot >= todo.size() || stop) return;
-      const std::size_t k = todo[slot];
-      const PlannedRun& pr = plan.runs[k];
-      try {
-        core::Scene scene = pr.scene;
-        scene.threads = static_cast<unsigned>(rep.parallel.threads);
-        const double t_end = std::max(expected_end(scene), 1e-300);
-        {
+  // Stores a run that ended (here or on a worker rank) and counts it.
+  auto finish = [&](std::size_t k, ExecutedRun&& e) {
+    const PlannedRun& pr = plan.runs[k];
+    RunOutcome o = std::move(e.outcome);
+    if (e.record) {
+      std::lock_guard<std::mutex> lk(store_mu);
+      o.run_id = store.store_run(*e.record, e.samples, rep.study_id, pr.point.dump(),
+                                 e.snapshot ? &*e.snapshot : nullptr);
+    }
+    std::lock_guard<std::mutex> lk(mu);
+    running.erase(k);
+    ++prog.done;
+    if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
+    if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
+    ran_wall += o.result.wall_s;
+    ++ran_count;
+    rep.outcomes[k] = std::move(o);
+    report(true);
+  };
+  if (opt.remote) {
+    rep.parallel.jobs = opt.remote->workers();
+    rep.parallel.threads = opt.threads > 0 ? opt.threads : opt.remote->default_threads();
+    rep.parallel.how = todo.empty() ? "nothing to run: every planned run is stored"
+                                    : std::to_string(rep.parallel.jobs) + " MPI worker rank(s), " +
+                                          std::to_string(rep.parallel.threads) +
+                                          " thread(s) per run, runs handed out as workers free up";
+    opt.remote->run_all(
+        plan, todo, rep.parallel.threads,
+        [&](std::size_t k, ExecutedRun&& e) { finish(k, std::move(e)); },
+        [&](const std::vector<WorkerState>& w) {
           std::lock_guard<std::mutex> lk(mu);
-          running[k] = 0;
+          prog.workers = rep.workers = w;
+          running.clear();
+          for (const auto& x : w)
+            if (x.run >= 0) running[static_cast<std::size_t>(x.run)] = x.fraction;
           report(false);
-        }
-        const std::string started = db::utc_now();
-        RunOutcome o;
+        });
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
+    auto worker = [&] {
+      for (;;) {
+        const std::size_t slot = next.fetch_add(1);
+        if (slot >= todo.size() || stop) return;
+        const std::size_t k = todo[slot];
         try {
-          core::Simulation<2> sim(scene);
-          o.result = sim.run([&](const core::Progress& p) {
+          const double t_end = std::max(expected_end(plan.runs[k].scene), 1e-300);
+          {
             std::lock_guard<std::mutex> lk(mu);
-            running[k] = p.t / t_end;
+            running[k] = 0;
+            report(false);
+          }
+          ExecutedRun e = execute_run(plan.runs[k], rep.parallel.threads, [&](double t) {
+            std::lock_guard<std::mutex> lk(mu);
+            running[k] = t / t_end;
             report(false);
           });
-          // The report shows what a reused run would show: the stored summary.
-          o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
-          if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
-          const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
-          const auto samples = samples_of(o.result);
-          const auto snapshot = snapshot_of(sim.particles(), o.result.t);
-          o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
-          if (o.status == RunStatus::failed) o.error = rec.termination + ": " + o.result.detail;
-          std::lock_guard<std::mutex> lk(store_mu);
-          o.run_id = store.store_run(rec, samples, rep.study_id, pr.point.dump(), &snapshot);
-          o.result.samples.clear();  // stored; the report keeps the summary
-        } catch (const db::DbError&) {
-          throw;  // the store failed: stop the study, whatever the run did
-        } catch (const core::SceneError& e) {
-          // Deterministic: the same scene is refused again, so it is stored as
-          // a failed run (a resume reuses it instead of retrying forever).
-          o.status = RunStatus::failed;
-          o.error = e.what();
-          o.result = core::RunResult{};
-          o.result.reason = core::Termination::refused;
-          o.result.detail = e.what();
-          const db::RunRecord rec = record_of(pr, o.result, rep.parallel.threads, started);
-          std::lock_guard<std::mutex> lk(store_mu);
-          o.run_id = store.store_run(rec, {}, rep.study_id, pr.point.dump(), nullptr);
-        } catch (const std::exception& e) {
-          o.status = RunStatus::failed;
-          o.error = e.what();
+          finish(k, std::move(e));
+        } catch (...) {
+          // The store failed: stop the study, whatever the run did.
+          std::lock_guard<std::mutex> lk(mu);
+          if (!fatal) fatal = std::current_exception();
+          stop = true;
+          return;
         }
-        std::lock_guard<std::mutex> lk(mu);
-        running.erase(k);
-        ++prog.done;
-        if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
-        if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
-        ran_wall += o.result.wall_s;
-        ++ran_count;
-        rep.outcomes[k] = std::move(o);
-        report(true);
-      } catch (...) {
-        std::lock_guard<std::mutex> lk(mu);
-        if (!fatal) fatal = std::current_exception();
-        stop = true;
-        return;
       }
-    }
-  };
-  {
+    };
     std::vector<std::thread> pool;
     try {
       for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
@@ -373,8 +416,8 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
     }
     worker();
     for (auto& t : pool) t.join();
+    if (fatal) std::rethrow_exception(fatal);
   }
-  if (fatal) std::rethrow_exception(fatal);
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (plan.spec.type != StudyType::sweep && !plan.runs.empty())

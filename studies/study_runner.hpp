@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,16 @@
 
 namespace dca::studies {
 
+// A worker rank of a distributed study (studies/mpi_study.hpp), as progress shows it.
+struct WorkerState {
+  int rank = 0;
+  std::string host;
+  long run = -1;  // plan index of the run in flight; -1: idle
+  double fraction = 0;
+  std::size_t runs_done = 0;
+  bool lost = false;  // silent beyond the timeout: its run went back to the queue
+};
+
 struct StudyProgress {
   std::size_t total = 0, done = 0, reused = 0, ran = 0, failed = 0;
   struct Running {
@@ -23,17 +34,10 @@ struct StudyProgress {
     double fraction;  // of the run's expected simulated time
   };
   std::vector<Running> running;
-  double wall_s = 0, eta_s = -1;  // -1: no estimate yet
+  std::vector<WorkerState> workers;  // distributed studies only
+  double wall_s = 0, eta_s = -1;     // -1: no estimate yet
 };
 using StudyProgressFn = std::function<void(const StudyProgress&)>;
-
-struct RunOptions {
-  int jobs = 0;     // runs at a time; 0 = choose
-  int threads = 0;  // threads per run; 0 = choose
-  int cores = 0;    // 0 = the machine's
-  StudyProgressFn progress;
-  double progress_interval_s = 1.0;
-};
 
 enum class RunStatus { reused, ran, failed };
 const char* to_string(RunStatus s);
@@ -43,6 +47,46 @@ struct RunOutcome {
   std::int64_t run_id = 0;  // 0: not stored (the run threw)
   core::RunResult result;   // for a reused run: its stored record (no samples)
   std::string error;        // why a failed run failed
+};
+
+// One planned run executed in this process, ready to store: its record,
+// samples and final particles. No record when the run threw something other
+// than a SceneError (then it is not stored, and a rerun tries again); a
+// refused scene and an unstable run have one (stored as failed).
+struct ExecutedRun {
+  RunOutcome outcome;
+  std::optional<db::RunRecord> record;
+  std::vector<db::SampleRecord> samples;
+  std::optional<db::SnapshotRecord> snapshot;
+};
+// `sim_time` is called with the simulated time now and then (every 0.5 s at most).
+ExecutedRun execute_run(const PlannedRun& run, int threads,
+                        const std::function<void(double)>& sim_time = {});
+// The simulated time a run is expected to reach (for its progress fraction).
+double expected_sim_time(const core::Scene& s);
+// A stored record as the result a fresh run returns (without samples).
+core::RunResult result_from_record(const db::RunRecord& r);
+
+// Runs executed elsewhere: on MPI worker ranks (studies/mpi_study.hpp).
+class RemoteExecutor {
+ public:
+  virtual ~RemoteExecutor() = default;
+  virtual int workers() const = 0;
+  virtual int default_threads() const = 0;
+  // Executes the listed runs of the plan. `done` is called on this thread with
+  // each run as it ends; `state` with the workers' state now and then.
+  virtual void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
+                       const std::function<void(std::size_t, ExecutedRun&&)>& done,
+                       const std::function<void(const std::vector<WorkerState>&)>& state) = 0;
+};
+
+struct RunOptions {
+  int jobs = 0;     // runs at a time; 0 = choose
+  int threads = 0;  // threads per run; 0 = choose
+  int cores = 0;    // 0 = the machine's
+  StudyProgressFn progress;
+  double progress_interval_s = 1.0;
+  RemoteExecutor* remote = nullptr;  // set: the runs execute there, this process stores them
 };
 
 // The cores a study uses when not told: the processors OpenMP sees.
@@ -70,6 +114,7 @@ struct StudyReport {
   std::size_t reused_other_build = 0;  // reused runs made by another git commit
   double wall_s = 0;
   Parallelism parallel;
+  std::vector<WorkerState> workers;  // a distributed study's worker ranks at the end
   std::vector<RunOutcome> outcomes;  // in plan order
   nlohmann::json calibration;        // a calibration study's result (null otherwise)
   std::int64_t calibration_id = 0;

@@ -126,3 +126,8 @@ if(DCA_SANITIZE)
   catch_discover_tests(dca_sanitizer_tests TEST_PREFIX "sanitizer: "
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
 endif()
+
+# Distributed studies: the MPI tests start mpirun (tests/test_mpi_study.cpp).
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(dca_tests PRIVATE DCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,40 @@ inline std::int64_t stored_runs(const std::string& path) {
 inline std::string integrity(dca::db::Store& s) {
   dca::db::Statement st(s.database(), "PRAGMA integrity_check;");
   return st.step() ? st.column_text(0) : "";
+}
+
+// Everything a run's results are, by hash: the record without its timings,
+// and every sample and the snapshot as stored (text of the exact values).
+inline std::map<std::string, std::string> results_by_hash(const std::string& path) {
+  dca::db::Database db(path, 1000, true);
+  std::map<std::string, std::string> out;
+  dca::db::Statement runs(db,
+                          "SELECT id, hash, termination, detail, steps, t_end, particles, "
+                          "summary_json, warnings_json FROM runs");
+  while (runs.step()) {
+    std::ostringstream s;
+    s.precision(17);
+    const std::int64_t id = runs.column_int(0);
+    for (int c = 2; c <= 8; ++c) s << runs.column_text(c) << '|';
+    dca::db::Statement smp(db,
+                           "SELECT seq, t, step, theta_mean, ca, gamma, data_json FROM samples "
+                           "WHERE run_id = ? ORDER BY seq");
+    smp.bind(1, id);
+    while (smp.step()) {
+      s << '\n' << smp.column_int(0) << ' ' << smp.column_double(1) << ' ' << smp.column_int(2);
+      for (int c = 3; c <= 5; ++c) s << ' ' << smp.column_double(c);
+      s << ' ' << smp.column_text(6);
+    }
+    dca::db::Statement snap(db,
+                            "SELECT t, n, hex(x), hex(y), hex(phase) FROM snapshots "
+                            "WHERE run_id = ?");
+    snap.bind(1, id);
+    if (snap.step())
+      s << "\nsnapshot " << snap.column_double(0) << ' ' << snap.column_int(1) << ' '
+        << snap.column_text(2) << snap.column_text(3) << snap.column_text(4);
+    out[runs.column_text(1)] = s.str();
+  }
+  return out;
 }
 
 }  // namespace dca::test

@@ -1,0 +1,421 @@
+#include "studies/mpi_study.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#ifdef DCA_HAVE_MPI
+// The C API only: the deprecated C++ bindings would need libmpi_cxx.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <deque>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/scene_io/scene_json.hpp"
+#endif
+
+namespace dca::studies::mpi {
+
+int launched_size() {
+  // Open MPI, MPICH/Hydra, PMIx (Open MPI 5, srun --mpi=pmix), SLURM's srun.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
+    if (const char* s = std::getenv(v)) {
+      const int n = std::atoi(s);
+      if (n > 0) return n;
+    }
+  }
+  return 1;
+}
+
+#ifndef DCA_HAVE_MPI
+
+bool built_with_mpi() {
+  return false;
+}
+Session::Session() {}
+Session::~Session() {}
+bool Session::lost_workers() {
+  return false;
+}
+void Session::abort_job(int code) {
+  std::_Exit(code);
+}
+std::unique_ptr<RemoteExecutor> make_dispatcher(const Session&, int, const DispatchOptions&) {
+  return nullptr;
+}
+int serve_runs(const Session&) {
+  return 1;
+}
+
+#else
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+enum Tag : int { kRun = 1, kStop = 2, kResult = 3, kProgress = 4, kHello = 5 };
+
+// Cores for each worker on this node: the node's processors shared by the
+// worker ranks placed there (rank 0 only dispatches and is not counted).
+int g_threads_here = 1;
+bool g_lost = false;  // a worker rank was lost in this process's session
+
+void send(const json& j, int dest, int tag) {
+  const std::vector<std::uint8_t> b = json::to_cbor(j);
+  MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD);
+}
+
+// A message from `source` (or any), if one is waiting.
+bool poll(int source, int& from, int& tag, json& body) {
+  int flag = 0;
+  MPI_Status st;
+  MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+  if (!flag) return false;
+  int n = 0;
+  MPI_Get_count(&st, MPI_BYTE, &n);
+  std::vector<std::uint8_t> b(static_cast<std::size_t>(n));
+  MPI_Recv(b.data(), n, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  from = st.MPI_SOURCE;
+  tag = st.MPI_TAG;
+  body = n > 0 ? json::from_cbor(b) : json();
+  return true;
+}
+
+// Polling with a short sleep instead of a blocking receive, which in Open MPI
+// spins a core: on a node whose cores run the workers, rank 0 must stay idle.
+void nap() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
+std::string hostname() {
+  char h[256] = {0};
+  if (gethostname(h, sizeof h - 1) != 0) return "?";
+  return h;
+}
+
+json binary_of(const void* p, std::size_t bytes) {
+  std::vector<std::uint8_t> v(bytes);
+  if (bytes) std::memcpy(v.data(), p, bytes);
+  return json::binary(std::move(v));
+}
+
+template <class T>
+std::vector<T> from_binary(const json& j) {
+  const auto& b = j.get_binary();
+  std::vector<T> v(b.size() / sizeof(T));
+  if (!v.empty()) std::memcpy(v.data(), b.data(), v.size() * sizeof(T));
+  return v;
+}
+
+json to_message(std::size_t index, const ExecutedRun& e) {
+  const RunOutcome& o = e.outcome;
+  json j = {{"index", index},
+            {"status", to_string(o.status)},
+            {"error", o.error},
+            {"wall_s", o.result.wall_s}};
+  if (e.record) {
+    const db::RunRecord& r = *e.record;
+    j["record"] = {{"hash", r.hash},
+                   {"scene_name", r.scene_name},
+                   {"scene_json", r.scene_json},
+                   {"engine_version", r.engine_version},
+                   {"git_hash", r.git_hash},
+                   {"build_type", r.build_type},
+                   {"threads", r.threads},
+                   {"started", r.started},
+                   {"finished", r.finished},
+                   {"wall_s", r.wall_s},
+                   {"t_end", r.t_end},
+                   {"steps", r.steps},
+                   {"particles", r.particles},
+                   {"termination", r.termination},
+                   {"detail", r.detail},
+                   {"summary_json", r.summary_json},
+                   {"warnings_json", r.warnings_json}};
+  }
+  // CBOR keeps every double bit for bit, NaN included (JSON text would not).
+  json samples = json::array();
+  for (const auto& s : e.samples) {
+    json keys = json::array(), values = json::array();
+    for (const auto& [k, v] : s.values) keys.push_back(k), values.push_back(v);
+    samples.push_back({{"t", s.t}, {"step", s.step}, {"keys", keys}, {"values", values}});
+  }
+  j["samples"] = std::move(samples);
+  if (e.snapshot) {
+    const auto& s = *e.snapshot;
+    j["snapshot"] = {{"t", s.t},
+                     {"x", binary_of(s.x.data(), s.x.size() * sizeof(float))},
+                     {"y", binary_of(s.y.data(), s.y.size() * sizeof(float))},
+                     {"phase", binary_of(s.phase.data(), s.phase.size())}};
+  }
+  return j;
+}
+
+ExecutedRun from_message(const json& j) {
+  ExecutedRun e;
+  RunOutcome& o = e.outcome;
+  o.status = j.at("status").get<std::string>() == "ran" ? RunStatus::ran : RunStatus::failed;
+  o.error = j.at("error").get<std::string>();
+  if (j.contains("record")) {
+    const json& r = j["record"];
+    db::RunRecord rec;
+    rec.hash = r.at("hash");
+    rec.scene_name = r.at("scene_name");
+    rec.scene_json = r.at("scene_json");
+    rec.engine_version = r.at("engine_version");
+    rec.git_hash = r.at("git_hash");
+    rec.build_type = r.at("build_type");
+    rec.threads = r.at("threads");
+    rec.started = r.at("started");
+    rec.finished = r.at("finished");
+    rec.wall_s = r.at("wall_s");
+    rec.t_end = r.at("t_end");
+    rec.steps = r.at("steps");
+    rec.particles = r.at("particles");
+    rec.termination = r.at("termination");
+    rec.detail = r.at("detail");
+    rec.summary_json = r.at("summary_json");
+    rec.warnings_json = r.at("warnings_json");
+    o.result = result_from_record(rec);
+    e.record = std::move(rec);
+  } else {
+    o.result.wall_s = j.at("wall_s").get<double>();
+  }
+  for (const auto& s : j.at("samples")) {
+    db::SampleRecord r;
+    r.t = s.at("t");
+    r.step = s.at("step");
+    const auto& k = s.at("keys");
+    const auto& v = s.at("values");
+    for (std::size_t i = 0; i < k.size() && i < v.size(); ++i)
+      r.values.emplace_back(k[i].get<std::string>(),
+                            v[i].is_number() ? v[i].get<double>() : std::nan(""));
+    e.samples.push_back(std::move(r));
+  }
+  if (j.contains("snapshot")) {
+    const json& s = j["snapshot"];
+    db::SnapshotRecord snap;
+    snap.t = s.at("t");
+    snap.x = from_binary<float>(s.at("x"));
+    snap.y = from_binary<float>(s.at("y"));
+    snap.phase = from_binary<std::uint8_t>(s.at("phase"));
+    e.snapshot = std::move(snap);
+  }
+  return e;
+}
+
+class Dispatcher : public RemoteExecutor {
+ public:
+  Dispatcher(const Session& s, int threads, const DispatchOptions& opt)
+      : size_(s.size()), threads_(threads), opt_(opt), state_(static_cast<std::size_t>(s.size())) {
+    for (int r = 1; r < size_; ++r) state_[static_cast<std::size_t>(r)].rank = r;
+    last_heard_.assign(static_cast<std::size_t>(size_), Clock::now());
+  }
+  ~Dispatcher() override {
+    // Also when rank 0 leaves with an error: no worker waits forever.
+    for (int r = 1; r < size_; ++r)
+      if (!state_[static_cast<std::size_t>(r)].lost) send(json(), r, kStop);
+  }
+  int workers() const override { return size_ - 1; }
+  int default_threads() const override { return threads_ > 0 ? threads_ : g_threads_here; }
+
+  void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
+               const std::function<void(std::size_t, ExecutedRun&&)>& done,
+               const std::function<void(const std::vector<WorkerState>&)>& report) override {
+    std::deque<std::size_t> queue(todo.begin(), todo.end());
+    std::map<int, std::size_t> in_flight;  // rank -> plan index
+    std::vector<bool> finished(plan.runs.size(), false);
+    auto last_report = Clock::now() - std::chrono::hours(1);
+    auto workers_view = [&] { return std::vector<WorkerState>(state_.begin() + 1, state_.end()); };
+    while (!queue.empty() || !in_flight.empty()) {
+      for (int r = 1; r < size_ && !queue.empty(); ++r) {
+        WorkerState& w = state_[static_cast<std::size_t>(r)];
+        if (w.lost || in_flight.count(r)) continue;
+        const std::size_t k = queue.front();
+        queue.pop_front();
+        if (finished[k]) continue;
+        const PlannedRun& pr = plan.runs[k];
+        // A worker's own core count decides when no thread count was given.
+        send({{"index", k},
+              {"hash", pr.hash},
+              {"point", pr.point},
+              {"scene", core::scene_to_json(pr.scene)},
+              {"threads", threads_ > 0 ? threads : 0}},
+             r, kRun);
+        in_flight[r] = k;
+        w.run = static_cast<long>(k);
+        w.fraction = 0;
+        last_heard_[static_cast<std::size_t>(r)] = Clock::now();
+      }
+      if (in_flight.empty() && !queue.empty())
+        throw std::runtime_error("every worker rank is lost; " + std::to_string(queue.size()) +
+                                 " run(s) not done (the stored ones stay: rerun the same command)");
+      int from = 0, tag = 0;
+      json m;
+      if (poll(MPI_ANY_SOURCE, from, tag, m)) {
+        WorkerState& w = state_[static_cast<std::size_t>(from)];
+        last_heard_[static_cast<std::size_t>(from)] = Clock::now();
+        if (tag == kHello) {
+          w.host = m.value("host", "");
+        } else if (tag == kProgress) {
+          const std::size_t k = m.at("index");
+          if (k < plan.runs.size())
+            w.fraction =
+                m.at("t").get<double>() / std::max(expected_sim_time(plan.runs[k].scene), 1e-300);
+        } else if (tag == kResult) {
+          const std::size_t k = m.at("index");
+          if (w.lost) w.lost = false;  // it was slow, not dead
+          auto it = in_flight.find(from);
+          if (it != in_flight.end() && it->second == k) in_flight.erase(it);
+          w.run = -1;
+          w.fraction = 0;
+          ++w.runs_done;
+          if (report) report(workers_view());  // before `done` reports the count
+          if (k < finished.size() && !finished[k]) {
+            finished[k] = true;
+            done(k, from_message(m));
+          }
+        }
+        continue;  // drain what is waiting before sleeping
+      }
+      const auto now = Clock::now();
+      for (auto it = in_flight.begin(); it != in_flight.end();) {
+        const auto silent =
+            std::chrono::duration<double>(now - last_heard_[static_cast<std::size_t>(it->first)])
+                .count();
+        if (silent > opt_.heartbeat_timeout_s) {
+          WorkerState& w = state_[static_cast<std::size_t>(it->first)];
+          w.lost = true;
+          g_lost = true;
+          w.run = -1;
+          queue.push_front(it->second);
+          it = in_flight.erase(it);
+        } else {
+          ++it;
+        }
+      }
+      if (report && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
+        last_report = now;
+        report(workers_view());
+      }
+      nap();
+    }
+    if (report) report(workers_view());
+  }
+
+ private:
+  int size_, threads_;
+  DispatchOptions opt_;
+  std::vector<WorkerState> state_;  // by rank; [0] unused
+  std::vector<Clock::time_point> last_heard_;
+};
+
+}  // namespace
+
+bool built_with_mpi() {
+  return true;
+}
+
+Session::Session() {
+  if (launched_size() <= 1) return;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  initialised_ = true;
+  // Errors come back as codes: a lost worker must not abort rank 0.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int is_worker = rank_ != 0, workers_here = 0;
+  MPI_Allreduce(&is_worker, &workers_here, 1, MPI_INT, MPI_SUM, node);
+  MPI_Comm_free(&node);
+  g_threads_here = std::max(1, omp_get_num_procs() / std::max(1, workers_here));
+}
+
+Session::~Session() {
+  if (initialised_ && !g_lost) MPI_Finalize();
+}
+
+bool Session::lost_workers() {
+  return g_lost;
+}
+
+void Session::abort_job(int code) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);  // MPI_Abort does not return; should it, leave all the same
+}
+
+std::unique_ptr<RemoteExecutor> make_dispatcher(const Session& s, int threads_per_run,
+                                                const DispatchOptions& opt) {
+  return std::make_unique<Dispatcher>(s, threads_per_run, opt);
+}
+
+int serve_runs(const Session& s) {
+  send({{"host", hostname()}}, 0, kHello);
+  // Fault injection for the tests: DCA_FAULT_KILL_WORKER=R:N makes rank R
+  // kill itself (SIGKILL) when its N-th run arrives, before it sends anything
+  // of that run back.
+  int kill_at = 0;
+  if (const char* f = std::getenv("DCA_FAULT_KILL_WORKER")) {
+    int r = 0, n = 0;
+    if (std::sscanf(f, "%d:%d", &r, &n) == 2 && r == s.rank()) kill_at = n;
+  }
+  int runs = 0;
+  for (;;) {
+    int from = 0, tag = 0;
+    json m;
+    if (!poll(0, from, tag, m)) {
+      nap();
+      continue;
+    }
+    if (tag == kStop) return 0;
+    if (tag != kRun) continue;
+    ++runs;
+    if (kill_at > 0 && runs == kill_at) std::raise(SIGKILL);
+    const std::size_t k = m.at("index");
+    int threads = m.at("threads");
+    if (threads <= 0) threads = g_threads_here;
+    ExecutedRun e;
+    try {
+      PlannedRun pr;
+      pr.index = k;
+      pr.hash = m.at("hash");
+      pr.point = m.at("point");
+      pr.scene = core::parse_scene(m.at("scene"));
+      auto last = Clock::now();
+      e = execute_run(pr, threads, [&](double t) {
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last).count() < 1.0) return;
+        last = now;
+        send({{"index", k}, {"t", t}}, 0, kProgress);
+      });
+    } catch (const std::exception& ex) {
+      // The scene came from rank 0 already checked; should it fail here all the
+      // same, the run is reported failed and not stored.
+      e = ExecutedRun{};
+      e.outcome.status = RunStatus::failed;
+      e.outcome.error = std::string("worker rank ") + std::to_string(s.rank()) + ": " + ex.what();
+    }
+    send(to_message(k, e), 0, kResult);
+  }
+}
+
+#endif
+
+}  // namespace dca::studies::mpi

@@ -1,0 +1,106 @@
+// Distributed studies (studies/mpi_study.hpp): `mpirun -n 3 dca study` stores
+// what a local study stores, and a worker killed mid-study loses only what was
+// in flight: the same command then completes every run exactly once. Built
+// where CMake found MPI and an mpirun (DCA_MPIEXEC).
+#ifdef DCA_MPIEXEC
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/process_helpers.hpp"
+#include "tests/temp_path.hpp"
+
+using nlohmann::json;
+using namespace dca::test;
+
+namespace {
+
+// Six small droplets of different lengths (so they finish out of order), one
+// thread each.
+json mpi_spec() {
+  return {
+      {"name", "mpi"},
+      {"scene", std::string(DCA_SOURCE_DIR) + "/scenes/free_droplet_quick.json"},
+      {"set", {{"geometry.blocks", json::array({{{"phase", "liquid"}, {"cells", {12, 12}}}})}}},
+      {"stop", {{"steady", nullptr}}},
+      {"vary", {{{"param", "time.t_max"}, {"values", {0.01, 0.002, 0.012, 0.003, 0.008, 0.004}}}}}};
+}
+
+std::vector<std::string> mpirun(int ranks, const std::string& spec, const std::string& db,
+                                bool recovery = false) {
+  std::vector<std::string> a{DCA_MPIEXEC, "-n", std::to_string(ranks), "--oversubscribe"};
+  if (recovery) a.push_back("--enable-recovery");
+  if (geteuid() == 0) a.push_back("--allow-run-as-root");
+  for (const char* x : {DCA_EXE, "study"}) a.push_back(x);
+  for (const auto& x : {spec, std::string("--db"), db, std::string("--threads"), std::string("1"),
+                        std::string("-q")})
+    a.push_back(x);
+  if (recovery)
+    for (const char* x : {"--worker-timeout", "2"}) a.push_back(x);
+  return a;
+}
+
+std::vector<std::string> local(const std::string& spec, const std::string& db) {
+  return {DCA_EXE, "study", spec, "--db", db, "--jobs", "1", "--threads", "1", "-q"};
+}
+
+}  // namespace
+
+TEST_CASE("MPI: mpirun -n 3 dca study stores the same results as a local study", "[mpi]") {
+  TempPath ref, db, spec(".json");
+  write_file(spec.str(), mpi_spec().dump());
+  REQUIRE(wait_exit(spawn(local(spec.str(), ref.str()))) == 0);
+  REQUIRE(wait_exit(spawn(mpirun(3, spec.str(), db.str()))) == 0);
+  const auto got = results_by_hash(db.str()), want = results_by_hash(ref.str());
+  CHECK(got.size() == 6);
+  CHECK(got == want);
+  dca::db::Store store(db.str());
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 6);
+  // A rerun under mpirun reuses everything.
+  REQUIRE(wait_exit(spawn(mpirun(2, spec.str(), db.str()))) == 0);
+  CHECK(store.run_count() == 6);
+}
+
+TEST_CASE("MPI: a worker killed mid-study loses only runs in flight; the same command completes",
+          "[mpi][crash]") {
+  TempPath ref, db, spec(".json");
+  write_file(spec.str(), mpi_spec().dump());
+  REQUIRE(wait_exit(spawn(local(spec.str(), ref.str()))) == 0);
+  // Rank 2 kills itself when its second run arrives; mpirun then ends the job.
+  const int rc = wait_exit(spawn(mpirun(3, spec.str(), db.str()), "DCA_FAULT_KILL_WORKER", "2:2"));
+  CHECK(rc != 0);
+  {
+    dca::db::Store store(db.str());
+    CHECK(integrity(store) == "ok");
+    const auto stored = store.run_count();
+    INFO("runs stored when the worker died: " << stored);
+    CHECK(stored >= 1);
+    CHECK(stored < 6);
+    CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+          0);
+  }
+  REQUIRE(wait_exit(spawn(mpirun(3, spec.str(), db.str()))) == 0);
+  dca::db::Store store(db.str());
+  CHECK(store.run_count() == 6);
+  CHECK(scalar(store, "SELECT count(DISTINCT hash) FROM runs") == 6);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 6);
+  CHECK(results_by_hash(db.str()) == results_by_hash(ref.str()));
+}
+
+TEST_CASE(
+    "MPI: under --enable-recovery a lost worker's run goes to another and the study ends whole",
+    "[mpi][crash]") {
+  TempPath ref, db, spec(".json");
+  write_file(spec.str(), mpi_spec().dump());
+  REQUIRE(wait_exit(spawn(local(spec.str(), ref.str()))) == 0);
+  // Rank 2 dies on its second run; rank 0 hears nothing from it for 2 s, marks
+  // it lost and hands the run to rank 1. (Open MPI 4.1's mpirun then returns 0
+  // although dca ends the job with MPI_Abort(3); the store is what counts.)
+  wait_exit(spawn(mpirun(3, spec.str(), db.str(), true), "DCA_FAULT_KILL_WORKER", "2:2"));
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  CHECK(store.run_count() == 6);
+  CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 6);
+  CHECK(results_by_hash(db.str()) == results_by_hash(ref.str()));
+}
+#endif
