@@ -29,13 +29,21 @@
 namespace dca::studies::mpi {
 
 int launched_size() {
-  // Open MPI, MPICH/Hydra, PMIx (Open MPI 5, srun --mpi=pmix), SLURM's srun.
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "MPI_LOCALNRANKS"}) {
+  // Open MPI's mpirun, MPICH's Hydra and srun --mpi=pmi2 say the size. Under
+  // srun --mpi=pmix only the rank is in the environment; the step's task
+  // count is then SLURM's (a batch script's own environment has no PMIX_RANK,
+  // so a plain dca inside a job is not taken for a distributed one).
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
     if (const char* s = std::getenv(v)) {
       const int n = std::atoi(s);
       if (n > 0) return n;
     }
   }
+  if (std::getenv("PMIX_RANK"))
+    if (const char* s = std::getenv("SLURM_STEP_NUM_TASKS")) {
+      const int n = std::atoi(s);
+      if (n > 0) return n;
+    }
   return 1;
 }
 
