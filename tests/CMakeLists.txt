@@ -131,3 +131,9 @@ endif()
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(dca_tests PRIVATE DCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# Under mpirun (here: its environment) a verb other than study is refused.
+add_test(NAME "CLI: under mpirun only dca study runs; other verbs are refused"
+         COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=3
+                 $<TARGET_FILE:dca> run ${PROJECT_SOURCE_DIR}/scenes/free_droplet_quick.json)
+set_tests_properties("CLI: under mpirun only dca study runs; other verbs are refused" PROPERTIES
+  PASS_REGULAR_EXPRESSION "only 'dca study' runs distributed")
