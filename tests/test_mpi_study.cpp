@@ -87,6 +87,24 @@ TEST_CASE("MPI: a worker killed mid-study loses only runs in flight; the same co
   CHECK(results_by_hash(db.str()) == results_by_hash(ref.str()));
 }
 
+TEST_CASE("MPI: a run the engine refuses is stored as failed and not retried", "[mpi]") {
+  TempPath db, spec(".json");
+  json bad = mpi_spec();
+  bad["set"]["time.dt"] = 1e-3;  // above the CFL limit: refused before the first step
+  bad["vary"][0]["values"] = {0.002, 0.003};
+  write_file(spec.str(), bad.dump());
+  CHECK(wait_exit(spawn(mpirun(3, spec.str(), db.str()))) == 2);
+  {
+    dca::db::Store store(db.str());
+    CHECK(store.run_count() == 2);
+    CHECK(scalar(store, "SELECT count(*) FROM runs WHERE termination = 'refused'") == 2);
+  }
+  // The same command reuses the failed runs instead of running them again.
+  CHECK(wait_exit(spawn(mpirun(3, spec.str(), db.str()))) == 2);
+  dca::db::Store store(db.str());
+  CHECK(store.run_count() == 2);
+}
+
 TEST_CASE(
     "MPI: under --enable-recovery a lost worker's run goes to another and the study ends whole",
     "[mpi][crash]") {
