@@ -1,6 +1,7 @@
 #include "calibration/lab_curve.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -86,6 +87,14 @@ std::vector<LabPoint> parse_lab_curve(const std::string& text, const std::string
       const double v = number(c_speed);
       if (!(v > 0)) throw fail(ln, "speed = " + cells[c_speed] + " must be > 0 m/s");
       p.ca = *eta * v / *gamma;
+      // A denormal speed underflows to Ca = 0, a huge one overflows (fuzz_lab_csv
+      // found "34e-324" passing as a positive speed with Ca = 0).
+      if (!(p.ca > 0) || !std::isfinite(p.ca)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3g", p.ca);
+        throw fail(ln, "speed = " + cells[c_speed] + " m/s gives Ca = eta speed / gamma = " + buf +
+                           "; allowed a finite Ca > 0");
+      }
     }
     if (c_sigma >= 0) {
       p.sigma = number(c_sigma);

@@ -142,6 +142,17 @@ TEST_CASE("Bad input: lab CSV files that are empty, binary or mis-shaped name th
   CHECK_THAT(err(kJunk), Catch::Contains("lab.csv"));
   CHECK_THAT(err("ca,theta\n1e-3,70\n"), Catch::Contains("theta"));
   CHECK_THAT(err("ca,theta_d\n1e-3,nan\n"), Catch::Contains("lab.csv:2"));
+  // Found by fuzz_lab_csv: a denormal speed is > 0 but its Ca underflows to 0.
+  CHECK_THAT(
+      [] {
+        try {
+          parse_lab_curve("speed,theta_d\r\n34e-324,7\n", "lab.csv", 1e-3, 0.072);
+        } catch (const std::exception& e) {
+          return std::string(e.what());
+        }
+        return std::string("no error");
+      }(),
+      Catch::Contains("lab.csv:2") && Catch::Contains("gives Ca") && Catch::Contains("Ca > 0"));
   CHECK_THAT(err("ca,theta_d\n1e-3,inf\n"), Catch::Contains("lab.csv:2"));
   CHECK_THAT(err("ca,theta_d\n1e999,70\n"), Catch::Contains("lab.csv:2"));
   CHECK_THAT(err("ca,theta_d\n1e-3,70,5\n"), Catch::Contains("lab.csv:2"));
