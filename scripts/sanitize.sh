@@ -67,15 +67,29 @@ if [ "$mode" != fuzz_only ]; then
   select=()
   if [ "$mode" = ci ]; then
     select=(-L sanitizer_ci)
-  elif [ "$mode" = default ]; then
-    # tests/sanitizer_skip.txt: one ctest regex per line, then " # reason".
-    regex=$(sed -e 's/[[:space:]]#.*$//' -e '/^#/d' -e '/^[[:space:]]*$/d' tests/sanitizer_skip.txt | paste -sd '|')
-    [ -n "$regex" ] && select=(-E "$regex")
+  else
+    # The MPI tests run apart, below. tests/sanitizer_skip.txt: one ctest
+    # regex per line, then " # reason" (--all runs them too).
+    regex='^MPI: '
+    if [ "$mode" = default ]; then
+      regex="$regex|$(sed -e 's/[[:space:]]#.*$//' -e '/^#/d' -e '/^[[:space:]]*$/d' tests/sanitizer_skip.txt | paste -sd '|')"
+    fi
+    select=(-E "$regex")
   fi
   status=0
   ASAN_OPTIONS="$ASAN_OPTIONS:log_path=$reports/asan" UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
     ctest --test-dir "$DCA_ASAN_BUILD" --output-on-failure -j "$(nproc)" --timeout 1200 "${select[@]}" || status=$?
   check_reports "ctest"
+  if [ "$mode" != ci ] && [ "$status" -eq 0 ]; then
+    # Under mpirun, without LeakSanitizer: Open MPI never frees some of what its
+    # plugins allocate, and unloads them, so the reports have no frame to
+    # suppress. ASan and UBSan stay on for dca's code in every rank.
+    ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0:log_path=$reports/asan" \
+      UBSAN_OPTIONS="$UBSAN_OPTIONS:log_path=$reports/ubsan" \
+      ctest --test-dir "$DCA_ASAN_BUILD" --output-on-failure -j 1 --timeout 1200 -R '^MPI: ' \
+      --no-tests=ignore || status=$?
+    check_reports "ctest (MPI, no leak check)"
+  fi
   if [ "$status" -ne 0 ]; then
     echo "sanitize: FAILED: ctest under ASan + UBSan" >&2
     exit "$status"
