@@ -29,6 +29,8 @@ for a in "$@"; do
   esac
 done
 [ "$mode" = ci ] && export SANITIZE_BUILD_DIR=${SANITIZE_BUILD_DIR:-build-asan-ci}
+# One OpenMP thread per test (ctest runs one per core; see scripts/test.sh).
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 # shellcheck source=scripts/sanitizer_env.sh
 source scripts/sanitizer_env.sh
 fuzz_seconds=${FUZZ_SECONDS:-20}

@@ -1,20 +1,25 @@
 #!/usr/bin/env bash
-# The test suite, as CI runs it (.ci/run): set-up, Release build, ctest less the
-# long physics validations (label "long"), then the CI-sized ASan + UBSan build,
-# its tests and 20 s of fuzzing per parser (scripts/sanitize.sh --ci).
-#   --long          also the long physics validations (about 5 more minutes here)
+# The test suite, as CI runs it (.ci/run): set-up, Release build, every ctest
+# test, then the CI-sized ASan + UBSan build, its tests and 20 s of fuzzing
+# per parser (scripts/sanitize.sh --ci).
+#   --quick         leaves out the long physics validations (ctest label "long")
 #   SKIP_SANITIZE=1 leaves the sanitizer part out
-# Other arguments go to ctest.
+# Other arguments go to ctest. Each test gets one OpenMP thread unless
+# OMP_NUM_THREADS says otherwise: ctest runs one test per core, and tests that
+# each took every core spun 4 threads on 2 cores, 2 to 4 times slower (the
+# slip-channel Eq. 18 test: 47 s beside others, 12 s alone, 19 s like this).
+# Tests of thread counts set theirs explicitly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-select=(-LE long)
+select=()
 args=()
 for a in "$@"; do
-  if [ "$a" = --long ]; then select=(); else args+=("$a"); fi
+  if [ "$a" = --quick ]; then select=(-LE long); else args+=("$a"); fi
 done
 ./scripts/setup.sh
 ./scripts/build.sh
-(cd build && ctest --output-on-failure -j "$(nproc)" "${select[@]}" "${args[@]}")
+(cd build && OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ctest --output-on-failure -j "$(nproc)" \
+  "${select[@]}" "${args[@]}")
 if [ "${SKIP_SANITIZE:-0}" = 1 ]; then
   echo "test: SKIP the sanitizer build and fuzzing (SKIP_SANITIZE=1)"
 elif ! command -v clang++ >/dev/null 2>&1; then

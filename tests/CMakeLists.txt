@@ -7,9 +7,9 @@ add_executable(dca_tests main.cpp ${DCA_TEST_SOURCES})
 target_include_directories(dca_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dca_tests PRIVATE dca_studies dca_scene_io Catch2::Catch2)
 target_compile_definitions(dca_tests PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Test cases tagged [long] (the physics validations of a minute or more here)
-# get the ctest label "long": scripts/test.sh (CI) leaves them out, --long runs
-# them (README "Tests").
+# Test cases tagged [long] (the physics validations, 6 to 24 s each here with
+# one thread) get the ctest label "long": scripts/test.sh --quick leaves them
+# out, as does scripts/sanitize.sh (tests/sanitizer_skip.txt).
 catch_discover_tests(dca_tests TEST_SPEC "~[long]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 catch_discover_tests(dca_tests TEST_SPEC "[long]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                      PROPERTIES LABELS long)
