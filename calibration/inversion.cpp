@@ -39,8 +39,8 @@ InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveMod
   double best = 0;
   {
     nlopt::opt g(nlopt::GN_DIRECT_L, 1);
-    g.set_lower_bounds({eta_lo});
-    g.set_upper_bounds({eta_hi});
+    g.set_lower_bounds(eta_lo);
+    g.set_upper_bounds(eta_hi);
     g.set_min_objective(thunk, &f);
     g.set_maxeval(200);
     g.set_xtol_rel(1e-4);
@@ -48,11 +48,11 @@ InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveMod
   }
   {
     nlopt::opt l(nlopt::LN_BOBYQA, 1);
-    l.set_lower_bounds({eta_lo});
-    l.set_upper_bounds({eta_hi});
+    l.set_lower_bounds(eta_lo);
+    l.set_upper_bounds(eta_hi);
     l.set_min_objective(thunk, &f);
     l.set_xtol_rel(1e-10);
-    l.set_initial_step({(eta_hi - eta_lo) * 1e-3});
+    l.set_initial_step((eta_hi - eta_lo) * 1e-3);
     l.set_maxeval(500);
     l.optimize(x, best);
   }

@@ -127,9 +127,25 @@ if(DCA_SANITIZE)
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
 endif()
 
-# Distributed studies: the MPI tests start mpirun (tests/test_mpi_study.cpp).
+# Distributed studies: the MPI tests start mpirun (tests/test_mpi_study.cpp),
+# where it can start two processes here (checked once at configure time: a
+# container without the shared memory or host name Open MPI needs says so
+# below instead of failing every MPI test).
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
-  target_compile_definitions(dca_tests PRIVATE DCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  execute_process(COMMAND id -u OUTPUT_VARIABLE _dca_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_dca_root_flag "")
+  if(_dca_uid STREQUAL "0")
+    set(_dca_root_flag --allow-run-as-root)
+  endif()
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe ${_dca_root_flag} true
+                  RESULT_VARIABLE _dca_mpirun_rc OUTPUT_QUIET ERROR_VARIABLE _dca_mpirun_err
+                  TIMEOUT 60)
+  if(_dca_mpirun_rc EQUAL 0)
+    target_compile_definitions(dca_tests PRIVATE DCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  else()
+    message(WARNING "dca: MPI tests off: '${MPIEXEC_EXECUTABLE} -n 2 true' failed here "
+                    "(${_dca_mpirun_rc}): ${_dca_mpirun_err}")
+  endif()
 endif()
 # Under mpirun (here: its environment) a verb other than study is refused.
 add_test(NAME "CLI: under mpirun only dca study runs; other verbs are refused"
