@@ -280,28 +280,10 @@ void end_if_lost(studies::mpi::Session& mpi, std::unique_ptr<studies::RemoteExec
                "is stored. Ending the job (exit code 3): MPI cannot finalize with a dead rank\n");
   mpi.abort_job(3);
 }
-}  // namespace
-
-int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
-              double worker_timeout_s, const Common& c) {
-  const int launched = studies::mpi::launched_size();
-  if (launched > 1 && !studies::mpi::built_with_mpi())
-    throw std::invalid_argument(
-        "started by mpirun with " + std::to_string(launched) +
-        " ranks, but this dca was built without MPI: install libopenmpi-dev and openmpi-bin "
-        "(scripts/setup.sh does) and rebuild, or run the study without mpirun");
-  // Rank 0 plans, stores and hands out runs; the other ranks only run them.
-  studies::mpi::Session mpi;
-  if (mpi.distributed() && mpi.rank() != 0) return studies::mpi::serve_runs(mpi);
-  if (mpi.distributed() && jobs > 0)
-    throw std::invalid_argument("--jobs: not with mpirun; each worker rank runs one run at a time");
-  std::unique_ptr<studies::RemoteExecutor> remote;
-  if (mpi.distributed())
-    remote = studies::mpi::make_dispatcher(mpi, static_cast<int>(c.threads),
-                                           studies::mpi::DispatchOptions{worker_timeout_s});
-  if (remote && !c.quiet)
-    std::fprintf(stderr, "[mpi] %d ranks: rank 0 keeps the store, %d worker rank(s) run\n",
-                 mpi.size(), mpi.size() - 1);
+// The study (or suite) itself, on rank 0 or locally.
+int study_steps(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
+                const Common& c, studies::mpi::Session& mpi,
+                std::unique_ptr<studies::RemoteExecutor>& remote) {
   json raw;
   try {
     raw = core::read_json_file(spec_path);
@@ -386,6 +368,44 @@ int cmd_study(const std::string& spec_path, const std::string& db_path, bool pla
   end_if_lost(mpi, remote);
   if (rc || plan_only) return rc;
   return failed + unstable > 0 ? 2 : 0;
+}
+
+}  // namespace
+
+int cmd_study(const std::string& spec_path, const std::string& db_path, bool plan_only, int jobs,
+              double worker_timeout_s, const Common& c) {
+  const int launched = studies::mpi::launched_size();
+  if (launched > 1 && !studies::mpi::built_with_mpi())
+    throw std::invalid_argument(
+        "started by mpirun with " + std::to_string(launched) +
+        " ranks, but this dca was built without MPI: install libopenmpi-dev and openmpi-bin "
+        "(scripts/setup.sh does) and rebuild, or run the study without mpirun");
+  // Rank 0 plans, stores and hands out runs; the other ranks only run them.
+  studies::mpi::Session mpi;
+  if (mpi.distributed() && mpi.rank() != 0) return studies::mpi::serve_runs(mpi);
+  if (mpi.distributed() && jobs > 0)
+    throw std::invalid_argument("--jobs: not with mpirun; each worker rank runs one run at a time");
+  std::unique_ptr<studies::RemoteExecutor> remote;
+  if (mpi.distributed())
+    remote = studies::mpi::make_dispatcher(mpi, static_cast<int>(c.threads),
+                                           studies::mpi::DispatchOptions{worker_timeout_s});
+  if (remote && !c.quiet)
+    std::fprintf(stderr, "[mpi] %d ranks: rank 0 keeps the store, %d worker rank(s) run\n",
+                 mpi.size(), mpi.size() - 1);
+  try {
+    return study_steps(spec_path, db_path, plan_only, jobs, c, mpi, remote);
+  } catch (const std::exception& e) {
+    // A worker still in a run would block sending its result to a rank 0 that
+    // no longer listens, and MPI_Finalize would wait for it: end the job.
+    if (remote && remote->in_flight() > 0) {
+      std::fprintf(stderr,
+                   "dca: error: %s\n[mpi] rank 0 stops with %zu run(s) in flight; ending the job "
+                   "(stored runs stay: rerun the same command)\n",
+                   e.what(), remote->in_flight());
+      mpi.abort_job(1);
+    }
+    throw;
+  }
 }
 
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,

@@ -238,13 +238,15 @@ class Dispatcher : public RemoteExecutor {
       if (!state_[static_cast<std::size_t>(r)].lost) send(json(), r, kStop);
   }
   int workers() const override { return size_ - 1; }
+  std::size_t in_flight() const override { return in_flight_.size(); }
   int default_threads() const override { return threads_ > 0 ? threads_ : g_threads_here; }
 
   void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
                const std::function<void(std::size_t, ExecutedRun&&)>& done,
                const std::function<void(const std::vector<WorkerState>&)>& report) override {
     std::deque<std::size_t> queue(todo.begin(), todo.end());
-    std::map<int, std::size_t> in_flight;  // rank -> plan index
+    std::map<int, std::size_t>& in_flight = in_flight_;  // rank -> plan index
+    in_flight.clear();
     std::vector<bool> finished(plan.runs.size(), false);
     auto last_report = Clock::now() - std::chrono::hours(1);
     auto workers_view = [&] { return std::vector<WorkerState>(state_.begin() + 1, state_.end()); };
@@ -329,6 +331,7 @@ class Dispatcher : public RemoteExecutor {
   DispatchOptions opt_;
   std::vector<WorkerState> state_;  // by rank; [0] unused
   std::vector<Clock::time_point> last_heard_;
+  std::map<int, std::size_t> in_flight_;  // rank -> plan index, while run_all runs
 };
 
 }  // namespace

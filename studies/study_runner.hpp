@@ -73,6 +73,8 @@ class RemoteExecutor {
   virtual ~RemoteExecutor() = default;
   virtual int workers() const = 0;
   virtual int default_threads() const = 0;
+  // Runs handed out and not yet back (non-zero when run_all left by an error).
+  virtual std::size_t in_flight() const = 0;
   // Executes the listed runs of the plan. `done` is called on this thread with
   // each run as it ends; `state` with the workers' state now and then.
   virtual void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
