@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -49,22 +50,37 @@ TEST_CASE("Study: killed at random moments and resumed each time, it equals an u
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> moment(0.0, 0.9 * ref_wall);
   int kills = 0, finished = 0;
+  double scale = 1.0;
   std::vector<std::int64_t> stored_after_kill;
-  for (int attempt = 0; attempt < 6 && !finished; ++attempt) {
+  for (int attempt = 0; attempt < 12 && kills < 6 && !finished; ++attempt) {
     const pid_t pid = spawn(command(db));
     REQUIRE(pid > 0);
     // Scaled by the share of runs left, so that later kills still land.
     const double left = 1.0 - static_cast<double>(stored_runs(db.str())) / 6.0;
-    std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng) * std::max(0.2, left)));
+    std::this_thread::sleep_for(
+        std::chrono::duration<double>(moment(rng) * scale * std::max(0.2, left)));
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {
+    bool ended = waitpid(pid, &status, WNOHANG) == pid;
+    if (!ended) {
+      kill(pid, SIGKILL);
+      const int rc = wait_exit(pid);
+      if (rc != -SIGKILL) REQUIRE(rc == 0);  // it ended just before the kill
+      ended = rc == 0;
+    } else {
       REQUIRE(WIFEXITED(status));
       REQUIRE(WEXITSTATUS(status) == 0);
-      finished = 1;
-      break;
     }
-    kill(pid, SIGKILL);
-    REQUIRE(wait_exit(pid) == -SIGKILL);
+    if (ended) {
+      if (kills > 0) {
+        finished = 1;
+        break;
+      }
+      // Done before the first kill (faster than while the reference was
+      // timed, on a loaded machine): start again with earlier kills.
+      for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(db.str() + ext);
+      scale *= 0.5;
+      continue;
+    }
     ++kills;
     stored_after_kill.push_back(stored_runs(db.str()));
     if (std::filesystem::exists(db.str())) {
