@@ -34,7 +34,10 @@ core::Termination termination_from(const std::string& s) {
   return t;
 }
 
-core::RunResult result_from_record_impl(const db::RunRecord& r) {
+}  // namespace
+
+// A stored run as the result a fresh run would have returned (without samples).
+core::RunResult result_from_record(const db::RunRecord& r) {
   core::RunResult res;
   res.reason = termination_from(r.termination);
   res.detail = r.detail;
@@ -52,6 +55,8 @@ core::RunResult result_from_record_impl(const db::RunRecord& r) {
       if (x.is_string()) res.warnings.push_back(x.get<std::string>());
   return res;
 }
+
+namespace {
 
 db::RunRecord record_of(const PlannedRun& p, const core::RunResult& r, int threads,
                         const std::string& started) {
@@ -224,10 +229,6 @@ std::vector<bool> stored_runs(const Plan& plan, db::Store& store) {
   return out;
 }
 
-core::RunResult result_from_record(const db::RunRecord& r) {
-  return result_from_record_impl(r);
-}
-
 ExecutedRun execute_run(const PlannedRun& pr, int threads,
                         const std::function<void(double)>& sim_time) {
   ExecutedRun e;
@@ -288,7 +289,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       auto& o = rep.outcomes[k];
       o.status = RunStatus::reused;
       o.run_id = rec->id;
-      o.result = result_from_record_impl(*rec);
+      o.result = result_from_record(*rec);
       store.link_run(rep.study_id, rec->id, plan.runs[k].point.dump());
       ++rep.reused;
       if (rec->git_hash != core::git_hash()) ++rep.reused_other_build;
