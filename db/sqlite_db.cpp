@@ -2,9 +2,44 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace dca::db {
+
+namespace {
+
+// Switching a new file to WAL takes its write lock without SQLite's busy handler,
+// so a second process opening the same new file at that moment gets SQLITE_BUSY
+// at once whatever the busy timeout (4 processes opening fresh files together:
+// 11 failures in 800 openings before this loop). Retried here up to the timeout.
+std::string switch_to_wal(sqlite3* db, int busy_timeout_ms) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(busy_timeout_ms);
+  for (;;) {
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(db, "PRAGMA journal_mode=WAL;", -1, &st, nullptr) != SQLITE_OK)
+      throw DbError(std::string("cannot prepare PRAGMA journal_mode: ") + sqlite3_errmsg(db));
+    const int rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) {
+      const unsigned char* t = sqlite3_column_text(st, 0);
+      std::string mode = t ? reinterpret_cast<const char*>(t) : "";
+      sqlite3_finalize(st);
+      return mode;
+    }
+    std::string msg = sqlite3_errmsg(db);
+    sqlite3_finalize(st);
+    if ((rc & 0xff) != SQLITE_BUSY && (rc & 0xff) != SQLITE_LOCKED)
+      throw DbError("PRAGMA journal_mode=WAL: " + msg);
+    if (std::chrono::steady_clock::now() >= deadline)
+      throw DbError("PRAGMA journal_mode=WAL: " + msg + " (still after " +
+                    std::to_string(busy_timeout_ms) + " ms)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+}  // namespace
 
 Database::Database(const std::string& path, int busy_timeout_ms, bool read_only) : path_(path) {
   const int flags = read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
@@ -21,12 +56,15 @@ Database::Database(const std::string& path, int busy_timeout_ms, bool read_only)
     if (read_only) return;
     // Some file systems (network mounts) cannot hold a WAL; the store's
     // guarantees for concurrent processes need one, so say so instead.
-    {
-      Statement st(*this, "PRAGMA journal_mode=WAL;");
-      if (!st.step() || st.column_text(0) != "wal")
-        throw DbError("database '" + path + "': cannot use WAL journal mode here (got '" +
-                      st.column_text(0) + "'); put the store on a local file system");
+    std::string mode;
+    try {
+      mode = switch_to_wal(db_, busy_timeout_ms);
+    } catch (const DbError& e) {
+      throw DbError("database '" + path + "': " + e.what());
     }
+    if (mode != "wal")
+      throw DbError("database '" + path + "': cannot use WAL journal mode here (got '" + mode +
+                    "'); put the store on a local file system");
     // NORMAL in WAL mode: a committed run survives a killed process (only a
     // power loss can drop the last transactions), at a fraction of FULL's fsyncs.
     exec("PRAGMA synchronous=NORMAL;");

@@ -3,7 +3,11 @@
 // export tables (DESIGN.md "Store", issue: study manager).
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <vector>
 
 #include "db/store.hpp"
 #include "tests/temp_path.hpp"
@@ -232,4 +236,46 @@ TEST_CASE("Store: a run's snapshot round-trips in one transaction with the run",
   bad.phase.pop_back();
   CHECK_THROWS_AS(s.store_run(sample_run("bad"), some_samples(), {}, "{}", &bad), DbError);
   CHECK_FALSE(s.find_run("bad"));
+}
+
+// Four processes that open the same new file at once: every one must get the
+// store (SQLite's switch to WAL fails at once, without the busy timeout, for a
+// process that meets another's lock; before dca retried it, 4 openers of 200
+// fresh files failed 11 times here, and CI once failed so).
+TEST_CASE("Store: processes opening one new file together all get the store", "[db][store]") {
+  constexpr int kFiles = 60, kProcs = 4;
+  int failed = 0;
+  for (int f = 0; f < kFiles; ++f) {
+    TempPath t;
+    int gate[2];
+    REQUIRE(pipe(gate) == 0);
+    std::vector<pid_t> kids;
+    for (int k = 0; k < kProcs; ++k) {
+      const pid_t pid = fork();
+      REQUIRE(pid >= 0);
+      if (pid == 0) {
+        close(gate[1]);
+        char c;
+        while (read(gate[0], &c, 1) > 0) {
+        }
+        int rc = 0;
+        try {
+          Store s(t.str());
+          rc = s.database().user_version() == Store::kSchemaVersion ? 0 : 2;
+        } catch (const DbError&) {
+          rc = 1;
+        }
+        _exit(rc);
+      }
+      kids.push_back(pid);
+    }
+    close(gate[0]);
+    close(gate[1]);  // all children start now
+    for (const pid_t pid : kids) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed;
+    }
+  }
+  CHECK(failed == 0);
 }
