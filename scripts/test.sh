@@ -16,10 +16,22 @@ args=()
 for a in "$@"; do
   if [ "$a" = --quick ]; then select=(-LE long); else args+=("$a"); fi
 done
+# Each phase's wall time, printed at the end (and at a failure) so a slow or
+# failed CI log says where the time went.
+phases=""
+phase_start=$SECONDS
+phase_done() {
+  phases+="$1 $((SECONDS - phase_start)) s, "
+  phase_start=$SECONDS
+}
+trap 'echo "test: phases: ${phases}then stopped (rc $?) after $SECONDS s"' ERR
 ./scripts/setup.sh
+phase_done setup
 ./scripts/build.sh
+phase_done build
 (cd build && OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ctest --output-on-failure -j "$(nproc)" \
   "${select[@]}" "${args[@]}")
+phase_done ctest
 if [ "${SKIP_SANITIZE:-0}" = 1 ]; then
   echo "test: SKIP the sanitizer build and fuzzing (SKIP_SANITIZE=1)"
 elif ! command -v clang++ >/dev/null 2>&1; then
@@ -27,4 +39,6 @@ elif ! command -v clang++ >/dev/null 2>&1; then
   exit 1
 else
   ./scripts/sanitize.sh --ci
+  phase_done sanitizer
 fi
+echo "test: phases: ${phases}total $SECONDS s"
