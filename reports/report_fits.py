@@ -1,0 +1,268 @@
+"""Figures of the power-law fits and the inversion: Figs. 11, 12, 13 and the lab-curve inversion."""
+import math
+import os
+
+import numpy as np
+import matplotlib.pyplot as plt
+
+from report_common import (
+    DIRECTIONS,
+    NoData,
+    PAPER_B,
+    PAPER_B_ETA,
+    dig,
+    errbar,
+    eta_label,
+    fmt,
+    fnum,
+    log_axes,
+    ok,
+    plain_log,
+)
+from report_store import (
+    fit_ca_grid,
+    fit_y,
+    fits_table,
+    latest_fits,
+    skipped_note,
+    theta_s_for,
+    tube_points,
+)
+
+
+def fig_normalised(ctx):
+    store, data = ctx["store"], ctx["data"]
+    pts, skip = tube_points(store)
+    fits, bad = latest_fits(store, runs={p["run"] for p in pts} if pts else None)
+    if not pts and not fits:
+        raise NoData("no tube runs and no power_law fits: run "
+                     f"`dca study studies/presets/fig6_fast.json --db {ctx['db']}` and "
+                     f"`dca fit --db {ctx['db']} --study fig6_fast --form normalised`")
+    keys = sorted({(p["eta_star"], p["direction"]) for p in pts} | set(fits))
+    etas = sorted({k[0] for k in keys})
+    cmap = plt.get_cmap("viridis")
+    colour = {e: cmap(i / max(1, len(etas) - 1) * 0.9) for i, e in enumerate(etas)}
+    fig, ax = plt.subplots(figsize=(7.5, 7), layout="constrained")
+    rows, nonpos, drawn = [], 0, 0
+    for e, d in keys:
+        ts, src = theta_s_for(fits, pts, e, d)
+        g = [p for p in pts if p["eta_star"] == e and p["direction"] == d]
+        if g and math.isfinite(ts):
+            cs = math.cos(math.radians(ts))
+            xs = [abs(math.cos(math.radians(p["theta_d"])) - cs) / (1 + cs) for p in g]
+            c = [p["ca"] for p, v in zip(g, xs) if v > 0]
+            nonpos += sum(v <= 0 for v in xs)
+            drawn += len(c)
+            ax.plot(c, [v for v in xs if v > 0], "o" if d == "advancing" else "s", color=colour[e],
+                    mfc=colour[e] if d == "advancing" else "none", label=f"{d}, {eta_label(e)}")
+            rows += [[p["run"], d, e, p["ca"], p["theta_d"], ts, src, v] for p, v in zip(g, xs)]
+        f = fits.get((e, d))
+        if f:
+            drawn += 1
+            ca = fit_ca_grid(f["res"], g)
+            ax.plot(ca, fit_y(f["res"], ca, True), "-" if d == "advancing" else "--", color=colour[e],
+                    lw=1, label=f"fit #{f['id']} ({f['res'].get('form', 'plain')}): "
+                                f"B = {fnum(f['res']['B']):.3g}")
+    corr = (data or {}).get("correlations") if isinstance(data, dict) else None
+    note = []
+    if isinstance(corr, dict) and isinstance(corr.get("ca"), list):
+        ca = np.array([fnum(v) for v in corr["ca"]])
+        for key, label, style, colour in (("jiang_x", "Jiang", "-", "tab:brown"),
+                                          ("bracke_x", "Bracke", "-", "tab:purple"),
+                                          ("seebergh_berg_x", "Seebergh–Berg", "-", "tab:olive"),
+                                          ("cox_voinov_x", "Cox–Voinov", "--", "0.45")):
+            v = corr.get(key)
+            if not isinstance(v, list) or len(v) != len(ca):
+                note.append(f"correlation {key} missing")
+                continue
+            v = np.array([fnum(t) for t in v])
+            v = np.where(v > 0, v, np.nan)  # Seebergh–Berg is null outside its branches
+            lab = f"{label} (θs = {fmt(fnum(corr.get('theta_s')))}°)"
+            cx = ca
+            if key == "seebergh_berg_x":
+                # Its two branches do not meet at Ca = 1e-3 (README "Fits and inversion"): where
+                # x falls as Ca rises the next branch starts, and no line may join them.
+                cut = np.where(np.diff(v) < 0)[0] + 1
+                cx, v = np.insert(ca, cut, np.nan), np.insert(v, cut, np.nan)
+            ax.plot(cx, v, style, color=colour, lw=2, alpha=0.75, label=lab)
+    else:
+        note.append("no correlations drawn: they come with the --data file that `dca report` writes")
+    if bad:
+        note.append(f"fits #{', #'.join(map(str, bad))} skipped (missing or non-finite A, B, θs)")
+    if nonpos:
+        note.append(f"{nonpos} points with x ≤ 0 not drawn on log axes")
+    if not drawn:
+        raise NoData("nothing to draw on log axes: no tube point with x > 0 (θs from the slowest run "
+                     "gives that run x = 0) and no power_law fit" + (f" ({'; '.join(note)})" if note else ""))
+    log_axes(ax, "Ca (–)", "x = |cos θd − cos θs| / (1 + cos θs) (–)", logy=True)
+    ax.legend(fontsize=6.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
+    ax.set_title("Normalised angle against Ca, with the empirical correlations (Fig. 11)")
+    tabs = [("Points", ["run", "direction", "η* (Pa s)", "Ca (–)", "θd (deg)", "θs (deg)",
+                        "θs from", "x (–)"], rows), fits_table(list(fits.values()))]
+    if isinstance(corr, dict) and isinstance(corr.get("ca"), list):
+        cols = [k for k in ("jiang_x", "bracke_x", "seebergh_berg_x", "cox_voinov_x")
+                if isinstance(corr.get(k), list)]
+        tabs.append(("Correlations (--data)", ["Ca (–)"] + cols,
+                     [[c] + [corr[k][i] if i < len(corr[k]) else None for k in cols]
+                      for i, c in enumerate(corr["ca"])]))
+    run_ids = [p["run"] for p in pts] + [r for f in fits.values() for r in f["run_ids"]]
+    return {"fig": fig, "caption": "; ".join(n for n in note + [skipped_note(skip)] if n),
+            "tables": tabs,
+            "prov": store.provenance(run_ids, [f["res"].get("study") for f in fits.values()])}
+
+
+def fig_A_B_eta(ctx):
+    store = ctx["store"]
+    pts, _ = tube_points(store)
+    fits, bad = latest_fits(store, with_form=True, runs={p["run"] for p in pts} if pts else None)
+    if not fits:
+        raise NoData("no power_law fits in the store" + (
+            f" (fits #{', #'.join(map(str, bad))} lack finite A, B, θs)" if bad else "") +
+            f": run `dca fit --db {ctx['db']} --study STUDY` after a tube study "
+            "(e.g. studies/presets/fig8_12_quick.json)")
+    series = {}
+    for (e, d, form, space), f in fits.items():
+        series.setdefault((d, form, space), []).append((e, f))
+    fig, (aA, aB) = plt.subplots(1, 2, figsize=(9.5, 5.2))
+    fig.subplots_adjust(bottom=0.2, wspace=0.25)
+    markers = {"advancing": "o", "receding": "s"}
+    for i, (k, lst) in enumerate(sorted(series.items())):
+        d, form, space = k
+        e = np.array([t[0] for t in lst])
+        A = np.array([fnum(t[1]["res"]["A"]) for t in lst])
+        B = np.array([fnum(t[1]["res"]["B"]) for t in lst])
+        sA = np.array([fnum(t[1]["res"].get("A_stderr")) for t in lst])
+        sB = np.array([fnum(t[1]["res"].get("B_stderr")) for t in lst])
+        c = f"C{i % 10}"
+        lab = f"{d}, {form}, {space}"
+        lo = np.where(np.isfinite(sA), np.minimum(sA, A * 0.999), 0)  # keep log-axis bars positive
+        style = markers.get(d, "^") + ("-" if form == "plain" else ":")  # forms share B: tell them apart
+        aA.errorbar(e, A, yerr=[lo, np.where(np.isfinite(sA), sA, 0)], fmt=style,
+                    color=c, capsize=2, label=lab, mfc=c if d == "advancing" else "none")
+        errbar(aB, e, B, sB, fmt=style, color=c, mfc=c if d == "advancing" else "none")
+    for d, b in PAPER_B.items():
+        aB.plot([PAPER_B_ETA], [b], "*", ms=12, color="r" if d == "advancing" else "m",
+                label=f"paper B, {d} ({b})")
+    allA = [fnum(f["res"]["A"]) for f in fits.values()]
+    if all(a > 0 for a in allA):
+        aA.set_yscale("log")
+        plain_log(aA.yaxis)
+    for ax, name in ((aA, "A (–)"), (aB, "B (–)")):
+        ax.set_xlabel("η* (Pa s)")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.25, which="both")
+    fig.legend(fontsize=7, loc="lower center", ncol=4)
+    aA.set_title("A of |cos θd − cos θs| = A·Ca^B")
+    aB.set_title("B")
+    fig.suptitle("Power-law coefficients against η* (Fig. 12): latest fit per η*, direction, form, space")
+    note = f"{len(fits)} fits in {len(series)} series"
+    if bad:
+        note += f"; fits #{', #'.join(map(str, bad))} skipped (missing or non-finite A, B, θs)"
+    return {"fig": fig, "caption": note + ".", "tables": [fits_table(list(fits.values()))],
+            "prov": store.provenance([r for f in fits.values() for r in f["run_ids"]],
+                                     [f["res"].get("study") for f in fits.values()])}
+
+
+def fig_collapse(ctx):
+    store = ctx["store"]
+    pts, skip = tube_points(store)
+    pts = [p for p in pts if math.isfinite(p["eta"])]
+    etas = sorted({p["eta"] for p in pts})
+    if len(etas) < 2:
+        raise NoData(f"tube runs with {len(etas)} bulk viscosity (need ≥ 2 distinct material.eta): "
+                     f"run `dca study studies/presets/fig13_quick.json --db {ctx['db']}` (or fig13.json)")
+    for p in pts:
+        p["ratio"] = p["eta_star"] / p["eta"] if p["eta"] > 0 else math.nan
+        p["rkey"] = f"{p['ratio']:.3g}"
+    # Colour: η; marker: η*/η, the collapse variable (runs of one ratio should fall on one
+    # curve whatever their η); open markers: receding.
+    rkeys = sorted({p["rkey"] for p in pts})
+    shapes = dict(zip(rkeys, "os^vDP*Xph" * 10))
+    fig, ax = plt.subplots(figsize=(6.5, 4.6))
+    for i, e in enumerate(etas):
+        for rk in rkeys:
+            for d in DIRECTIONS:
+                g = [p for p in pts if (p["eta"], p["direction"], p["rkey"]) == (e, d, rk)]
+                if g:
+                    errbar(ax, [p["ca"] for p in g], [p["theta_d"] for p in g],
+                           np.array([p["err"] for p in g]), fmt=shapes[rk], color=f"C{i % 10}",
+                           mfc=f"C{i % 10}" if d == "advancing" else "none",
+                           label=f"η = {e:g} Pa s, η*/η = {rk}, {d}")
+    rows = [[p["run"], p["direction"], p["eta"], p["eta_star"], p["ratio"], p["ca"], p["theta_d"], p["err"]]
+            for p in sorted(pts, key=lambda p: (p["eta"], p["direction"], p["ca"], p["run"]))]
+    log_axes(ax, "Ca (–)", "θd (deg)")
+    ax.legend(fontsize=7)
+    ax.set_title("θd against Ca for several bulk viscosities η (Fig. 13)")
+    return {"fig": fig, "caption": skipped_note(skip),
+            "tables": [("Runs", ["run", "direction", "η (Pa s)", "η* (Pa s)", "η*/η (–)", "Ca (–)",
+                                 "θd (deg)", "± stderr (deg)"], rows)],
+            "prov": store.provenance([p["run"] for p in pts])}
+
+
+def fig_inversion(ctx):
+    store = ctx["store"]
+    rows = store.fits("inversion")
+    if not rows:
+        raise NoData("no inversion in the store: run `dca invert --target "
+                     f"studies/examples/bracke_advancing.csv --db {ctx['db']} --study STUDY` "
+                     "after `dca fit`")
+    f = rows[-1]
+    r = f["res"]
+    lab = [p for p in r.get("lab") or [] if isinstance(p, dict) and ok(p.get("ca"), p.get("theta_d"))]
+    prof = r.get("profile") or {}
+    pe = np.array([fnum(v) for v in prof.get("eta_star") or []])
+    pm = np.array([fnum(v) for v in prof.get("misfit") or []])
+    if not lab or len(pe) == 0 or len(pe) != len(pm):
+        raise ValueError(f"inversion #{f['id']}: needs 'lab' points and a 'profile' with eta_star and "
+                         "misfit of equal length")
+    fig, (a0, a1) = plt.subplots(1, 2, figsize=(10, 4.2))
+    sig = np.array([fnum(p.get("sigma")) for p in lab])
+    errbar(a0, [p["ca"] for p in lab], [p["theta_d"] for p in lab], np.where(sig > 0, sig, 0),
+           fmt="ko", label=f"lab: {os.path.basename(str(r.get('target', '?')))}")
+    cv = r.get("curve") or {}
+    cc = np.array([fnum(v) for v in cv.get("ca") or []])
+    ct = np.array([fnum(v) for v in cv.get("theta_d") or []])
+    best, misfit = fnum(r.get("eta_star")), fnum(r.get("misfit"))
+    if len(cc) and len(cc) == len(ct):
+        a0.plot(cc, ct, "r-", label=f"surrogate at η* = {fmt(best)} Pa s")
+    log_axes(a0, "Ca (–)", "θd (deg)")
+    a0.legend(fontsize=7)
+    a0.set_title(f"lab curve and fitted model ({r.get('direction', '?')})")
+    a1.plot(pe, pm, "-", color="tab:blue", label="misfit profile")
+    iv = dig(r, "interval", "eta_star")
+    if isinstance(iv, list) and len(iv) == 2 and ok(iv[0], iv[1]):
+        a1.axvspan(iv[0], iv[1], color="tab:orange", alpha=0.2,
+                   label=f"interval [{fmt(fnum(iv[0]))}, {fmt(fnum(iv[1]))}] Pa s")
+    if ok(best, misfit):
+        a1.plot([best], [misfit], "r*", ms=12, label=f"best η* = {fmt(best)} Pa s")
+    ver = r.get("verification")
+    if isinstance(ver, dict) and ok(ver.get("eta_star"), ver.get("misfit")):
+        a1.plot([ver["eta_star"]], [ver["misfit"]], "gD", label="verification (simulated)")
+    steps = [s for s in dig(r, "refinement", "steps") or [] if isinstance(s, dict)]
+    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps if ok(s.get("eta_star"),
+                                                                          s.get("simulated_misfit"))]
+    if sm:
+        a1.plot(*zip(*sm), "kx", label="refinement simulations")
+    a1.set_xlabel("η* (Pa s)")
+    a1.set_ylabel(f"misfit, {r.get('misfit_units', 'units unknown')}")
+    a1.grid(alpha=0.25)
+    a1.legend(fontsize=7)
+    a1.set_title("misfit against η*")
+    fig.suptitle(f"Inversion #{f['id']}: the η* that best matches a lab curve")
+    cap = (f"Target {r.get('target', '?')}, {r.get('direction', '?')}; best η* = {fmt(best)} Pa s"
+           f"{' (at a bound of the fitted range)' if r.get('at_bound') else ''}, misfit {fmt(misfit)} "
+           f"{r.get('misfit_units', '')}; refinement: {dig(r, 'refinement', 'stop_reason') or '–'}; "
+           + (f"verification misfit {fmt(fnum(ver.get('misfit')))} at η* = {fmt(fnum(ver.get('eta_star')))}."
+              if isinstance(ver, dict) else "no verification stored."))
+    tabs = [("Lab points", ["Ca (–)", "θd (deg)", "σ (deg)"],
+             [[p.get("ca"), p.get("theta_d"), p.get("sigma")] for p in lab]),
+            ("Surrogate fits", ["fit id", "η* (Pa s)", "A", "B", "θs (deg)", "study"],
+             [[s.get("fit_id"), s.get("eta_star"), s.get("A"), s.get("B"), s.get("theta_s"), s.get("study")]
+              for s in dig(r, "surrogate", "fits") or [] if isinstance(s, dict)]),
+            ("Refinement steps", ["η* (Pa s)", "reason", "predicted misfit", "simulated misfit",
+                                  "best after", "misfit after"],
+             [[s.get("eta_star"), s.get("reason"), s.get("predicted_misfit"), s.get("simulated_misfit"),
+               s.get("best_after"), s.get("misfit_after")] for s in steps]),
+            ("Misfit profile", ["η* (Pa s)", "misfit"], [[a, b] for a, b in zip(pe.tolist(), pm.tolist())])]
+    return {"fig": fig, "caption": cap, "tables": tabs,
+            "prov": store.provenance(f["run_ids"], [r.get("study")])}
