@@ -29,7 +29,9 @@ std::vector<std::string> split(const std::string& line) {
 std::vector<LabPoint> parse_lab_curve(const std::string& text, const std::string& name,
                                       std::optional<double> eta, std::optional<double> gamma) {
   auto fail = [&](int line, const std::string& what) -> LabCurveError {
-    return LabCurveError(name + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+    std::string where = name;
+    if (line > 0) where += ':' + std::to_string(line);
+    return LabCurveError(where + ": " + what);
   };
   std::stringstream ss(text);
   std::string line;

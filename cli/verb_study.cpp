@@ -81,8 +81,8 @@ std::string point_text(const json& point) {
     for (std::size_t s0 = 0, e; s0 <= key.size(); s0 = e + 1) {
       e = std::min(key.find('/', s0), key.size());
       const std::string part = key.substr(s0, e - s0);
-      k += (k.empty() ? "" : "/") +
-           part.substr(part.rfind('.') == std::string::npos ? 0 : part.rfind('.') + 1);
+      if (!k.empty()) k += '/';
+      k += part.substr(part.rfind('.') == std::string::npos ? 0 : part.rfind('.') + 1);
     }
     if (!s.empty()) s += ' ';
     char num[32];
