@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -134,6 +135,27 @@ std::vector<bool> stored_runs(const Plan& plan, db::Store& store) {
   return out;
 }
 
+double estimate_eta(const std::vector<RunningRun>& running, std::size_t queued, double mean_run_s,
+                    int jobs) {
+  double work = 0, longest = 0;
+  for (const auto& r : running) {
+    const double f = std::min(r.fraction, 1.0);
+    double rest = -1;
+    if (f >= 0.05 && r.elapsed_s > 0)
+      rest = r.elapsed_s * (1 - f) / f;
+    else if (mean_run_s >= 0)
+      rest = std::max(mean_run_s - r.elapsed_s, 0.0);
+    if (rest < 0) return -1;
+    work += rest;
+    longest = std::max(longest, rest);
+  }
+  if (queued > 0) {
+    if (mean_run_s < 0) return -1;
+    work += static_cast<double>(queued) * mean_run_s;
+  }
+  return std::max(work / std::max(jobs, 1), longest);
+}
+
 StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt) {
   const auto t0 = Clock::now();
   StudyReport rep;
@@ -167,6 +189,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
   prog.total = rep.planned;
   prog.done = prog.reused = rep.reused;
   std::map<std::size_t, double> running;
+  std::map<std::size_t, Clock::time_point> started;  // when each running run was first seen
   double ran_wall = 0;
   std::size_t ran_count = 0;
   auto last_report = Clock::now() - std::chrono::hours(1);
@@ -182,15 +205,17 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
     for (const auto& [k, f] : running) prog.running.push_back({k, f});
     prog.wall_s = std::chrono::duration<double>(now - t0).count();
     const std::size_t left = prog.total - prog.done;
-    if (ran_count > 0) {
-      double in_flight = 0;
-      for (const auto& [k, f] : running) in_flight += std::min(f, 1.0);
-      prog.eta_s =
-          ran_wall / ran_count * (static_cast<double>(left) - in_flight) / rep.parallel.jobs;
-      prog.eta_s = std::max(prog.eta_s, 0.0);
-    } else {
-      prog.eta_s = -1;
+    for (auto it = started.begin(); it != started.end();)
+      it = running.count(it->first) ? std::next(it) : started.erase(it);
+    std::vector<RunningRun> now_running;
+    for (const auto& [k, f] : running) {
+      const auto st = started.try_emplace(k, now).first->second;
+      now_running.push_back({f, std::chrono::duration<double>(now - st).count()});
     }
+    const std::size_t queued = left > running.size() ? left - running.size() : 0;
+    prog.eta_s = estimate_eta(now_running, queued,
+                              ran_count > 0 ? ran_wall / static_cast<double>(ran_count) : -1,
+                              rep.parallel.jobs);
     opt.progress(prog);
   };
   {
@@ -252,6 +277,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
           {
             std::lock_guard<std::mutex> lk(mu);
             running[k] = 0;
+            started[k] = Clock::now();
             report(false);
           }
           ExecutedRun e = execute_run(plan.runs[k], rep.parallel.threads, [&](double t) {

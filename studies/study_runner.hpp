@@ -39,6 +39,21 @@ struct StudyProgress {
 };
 using StudyProgressFn = std::function<void(const StudyProgress&)>;
 
+// Seconds a study has left. A running run's rest comes from its own rate once
+// it is 5 % done (the runs of one study differ in cost by orders of magnitude,
+// so the mean of the finished ones can be far off for the one running), else
+// from that mean less its elapsed time; queued runs count at the mean; the
+// work is shared over `jobs` and the result is never less than the longest
+// running rest. A steady stop can end a run early, so the rate-based part is
+// an upper bound. -1 where nothing gives an estimate yet (mean_run_s < 0: no
+// run finished).
+struct RunningRun {
+  double fraction;   // of the run's expected simulated time
+  double elapsed_s;  // wall time since it started
+};
+double estimate_eta(const std::vector<RunningRun>& running, std::size_t queued, double mean_run_s,
+                    int jobs);
+
 enum class RunStatus { reused, ran, failed };
 const char* to_string(RunStatus s);
 

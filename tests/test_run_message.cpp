@@ -60,7 +60,8 @@ TEST_CASE("Run message: record, samples and snapshot survive CBOR bit for bit", 
     dca::db::SampleRecord s;
     s.t = 0.01 * k + 1e-17;
     s.step = 10 * k;
-    for (int i = 0; i < 6; ++i) s.values.emplace_back("q" + std::to_string(i), odd[(i + k) % 6]);
+    for (int i = 0; i < 6; ++i)
+      s.values.emplace_back(std::string("q").append(std::to_string(i)), odd[(i + k) % 6]);
     e.samples.push_back(s);
   }
   dca::db::SnapshotRecord snap;
