@@ -137,7 +137,7 @@ def tube_points(store):
                     "eta_star": eta_key(es) if ok(es) else 0.0, "direction": dir_of(r),
                     "eta": eta_key(dig(r["scene"], "material", "eta")), "speed": fnum(
                         s.get("substrate_speed")),
-                    "wetting": wetting_of(r)})
+                    "wetting": wetting_of(r), "bulk": bulk_of(r)})
     # One curve is one wettability: runs at another (alpha1, alpha2) (a calibrated sweep
     # beside a preset's default, say) would put two static angles on one plot. Keep the
     # pair with the most runs (ties: the latest).
@@ -151,8 +151,28 @@ def tube_points(store):
         skip["wetting"] = sum(1 for p in pts if p["wetting"] != keep)
         skip["wetting_kept"] = keep
         pts = [p for p in pts if p["wetting"] == keep]
+    # Likewise one bulk viscosity model: the paper's Monaghan term does not read η, the
+    # laminar one does (fig13_laminar*.json), so their θd(Ca) are different curves.
+    bulks = {}
+    for p in pts:
+        c = bulks.setdefault(p["bulk"], [0, 0])
+        c[0] += 1
+        c[1] = max(c[1], p["run"])
+    if len(bulks) > 1:
+        keep = max(bulks, key=lambda k: tuple(bulks[k]))
+        skip["bulk"] = sum(1 for p in pts if p["bulk"] != keep)
+        skip["bulk_kept"] = keep
+        pts = [p for p in pts if p["bulk"] == keep]
     pts.sort(key=lambda p: (p["eta_star"], p["direction"], p["ca"], p["run"]))
     return pts, skip
+
+
+def bulk_of(run):
+    """The run's bulk viscosity: the scene's forces name at most one."""
+    forces = dig(run["scene"], "forces") or {}
+    if "laminar_viscosity" in forces:
+        return "laminar"
+    return "Monaghan" if "artificial_viscosity" in forces else "none"
 
 
 def wetting_of(run):
@@ -174,6 +194,9 @@ def skipped_note(skip):
         a1, a2 = skip["wetting_kept"]
         parts.append(f"{skip['wetting']} tube run(s) at another α1/α2 left out (shown: α1 = {a1} J, "
                      f"α2 = {a2} J, the pair with the most runs)")
+    if skip.get("bulk"):
+        parts.append(f"{skip['bulk']} tube run(s) with another bulk viscosity left out (shown: "
+                     f"{skip['bulk_kept']}, the model with the most runs)")
     return "; ".join(parts)
 
 

@@ -207,7 +207,8 @@ def fill_full_store(path):
         td = theta_model(ca, es, d)
         scene = {"name": "capillary_tube", "resolution": {"L0": L0}, "material": {"eta": eta},
                  "substrate": {"direction": d, "speed": v}, "probes": {"tube": {"gamma": GAMMA}},
-                 "forces": {"interfacial_viscosity": {"eta_star": es}}}
+                 "forces": {"artificial_viscosity": {"alpha": 1.0},
+                            "interfacial_viscosity": {"eta_star": es}}}
         rid = f.run(scene, {"theta_d": td, "theta_d_stderr": 0.2, "ca": ca, "eta_star": es,
                             "substrate_speed": v, "gamma": GAMMA}, wall_s=10 + 100 * es)
         f.link(sweep, rid, {"forces.interfacial_viscosity.eta_star": es, "material.eta": eta,
@@ -217,6 +218,14 @@ def fill_full_store(path):
         data[-1].update(tube_meniscus(td), stable=1, ca=ca)
         f.samples(rid, data)
         groups.setdefault((es, d), []).append((rid, ca, td))
+    # A run with the laminar bulk viscosity (fig13_laminar*.json): another curve, left out.
+    lam = f.run({"name": "capillary_tube_laminar", "resolution": {"L0": L0}, "material": {"eta": 0.185},
+                 "substrate": {"direction": "advancing", "speed": 0.02}, "probes": {"tube": {"gamma": GAMMA}},
+                 "forces": {"laminar_viscosity": {"solid_pairs": 1},
+                            "interfacial_viscosity": {"eta_star": 0.0139}}},
+                {"theta_d": 76.6, "theta_d_stderr": 0.1, "ca": 0.0135, "eta_star": 0.0139,
+                 "substrate_speed": 0.02, "gamma": GAMMA})
+    f.link(sweep, lam, {"material.eta": 0.185})
     bad = f.run({"name": "capillary_tube", "probes": {"tube": {}}, "material": {"eta": 0.04},
                  "substrate": {"direction": "advancing", "speed": 0.15}}, {}, termination="unstable_nan")
     f.link(sweep, bad, {"substrate.speed": 0.15})
@@ -357,6 +366,8 @@ class ReportTest(unittest.TestCase):
             self.assertGreater(entries[name]["runs"], 0, name)
         self.assertIn("dca 0.1.0", page)
         self.assertIn("skipped for a failure termination", entries["fig6_theta_ca"]["message"])
+        self.assertIn("1 tube run(s) with another bulk viscosity left out (shown: Monaghan",
+                      entries["fig13_collapse"]["message"])
         self.assertNotIn("no fitted circle", entries["fig5_tube_snapshot"]["message"])
         # Lever runs stay out of the paper's curves and group by lever across studies.
         self.assertIn("2 tube run(s) of levers_* studies only", entries["fig6_theta_ca"]["message"])
