@@ -454,6 +454,7 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"fig13_quick", 3},
                                                               {"fig13_laminar", 48},
                                                               {"fig13_laminar_quick", 3},
+                                                              {"fig13_laminar_fast", 9},
                                                               {"quasi_static", 2},
                                                               {"quasi_static_quick", 2},
                                                               {"quick_sweep", 4}};
