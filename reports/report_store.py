@@ -139,32 +139,29 @@ def tube_points(store):
                         s.get("substrate_speed")),
                     "wetting": wetting_of(r), "bulk": bulk_of(r)})
     # One curve is one wettability: runs at another (alpha1, alpha2) (a calibrated sweep
-    # beside a preset's default, say) would put two static angles on one plot. Keep the
-    # pair with the most runs (ties: the latest).
-    counts = {}
-    for p in pts:
-        c = counts.setdefault(p["wetting"], [0, 0])
-        c[0] += 1
-        c[1] = max(c[1], p["run"])
-    if len(counts) > 1:
-        keep = max(counts, key=lambda k: tuple(counts[k]))
-        skip["wetting"] = sum(1 for p in pts if p["wetting"] != keep)
-        skip["wetting_kept"] = keep
-        pts = [p for p in pts if p["wetting"] == keep]
-    # Likewise one bulk viscosity model: the paper's Monaghan term does not read η, the
-    # laminar one does (fig13_laminar*.json), so their θd(Ca) are different curves.
-    bulks = {}
-    for p in pts:
-        c = bulks.setdefault(p["bulk"], [0, 0])
-        c[0] += 1
-        c[1] = max(c[1], p["run"])
-    if len(bulks) > 1:
-        keep = max(bulks, key=lambda k: tuple(bulks[k]))
-        skip["bulk"] = sum(1 for p in pts if p["bulk"] != keep)
-        skip["bulk_kept"] = keep
-        pts = [p for p in pts if p["bulk"] == keep]
+    # beside a preset's default, say) would put two static angles on one plot. Likewise one
+    # bulk viscosity model: the paper's Monaghan term does not read η, the laminar one does
+    # (fig13_laminar*.json), so their θd(Ca) are different curves.
+    pts = keep_largest_group(pts, "wetting", skip)
+    pts = keep_largest_group(pts, "bulk", skip)
     pts.sort(key=lambda p: (p["eta_star"], p["direction"], p["ca"], p["run"]))
     return pts, skip
+
+
+def keep_largest_group(pts, key, skip):
+    """The points of the value of `key` with the most runs (ties: the latest run); the
+    number left out and the value kept go to skip[key] and skip[key + "_kept"]."""
+    counts = {}
+    for p in pts:
+        c = counts.setdefault(p[key], [0, 0])
+        c[0] += 1
+        c[1] = max(c[1], p["run"])
+    if len(counts) <= 1:
+        return pts
+    keep = max(counts, key=lambda k: tuple(counts[k]))
+    skip[key] = sum(1 for p in pts if p[key] != keep)
+    skip[key + "_kept"] = keep
+    return [p for p in pts if p[key] == keep]
 
 
 def bulk_of(run):
