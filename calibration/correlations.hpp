@@ -1,4 +1,4 @@
-// Empirical dynamic-angle correlations for an advancing line (MODEL.md), in the
+// Empirical dynamic-angle correlations for an advancing line (docs/model.md), in the
 // normalised form x = (cos theta_s - cos theta_d) / (1 + cos theta_s):
 //   Jiang, Oh & Slattery (1979), J. Colloid Interface Sci. 69:74:
 //     x = tanh(4.96 Ca^0.702)

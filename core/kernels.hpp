@@ -34,7 +34,7 @@ struct GaussianKernel {
 // Cubic spline W_e of Eq. 15, support 2 h_k:
 //   w(q) = 1 - 1.5 q^2 + 0.75 q^3 (q <= 1),  0.25 (2 - q)^3 (1 < q <= 2),  0 beyond.
 // Dimensionless (w(0) = 1) by default, as the paper's alpha in joules requires
-// (MODEL.md); `normalised` multiplies by sigma_d so that it integrates to one.
+// (docs/model.md); `normalised` multiplies by sigma_d so that it integrates to one.
 template <int Dim>
 struct CubicSplineKernel {
   double h;

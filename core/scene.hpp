@@ -148,7 +148,7 @@ struct Block {
   double ramp = 0;        // ... reached linearly over this time after start_time
 };
 
-// The capillary tube's moving substrate (MODEL.md scene 3): solid block `block`
+// The capillary tube's moving substrate (docs/model.md scene 3): solid block `block`
 // rests for `settle` seconds while the meniscus forms, then moves up (advancing)
 // or down (receding) at `speed` for `travel`; the run ends there (or at
 // /time/t_max if that is earlier). A receding run starts with the substrate and

@@ -261,7 +261,7 @@ void Simulation<Dim>::advance_density(double dt) {
 
 // Solid particles read their pressure from their own summation density (liquid
 // and solid neighbours), floored at zero: a wall never pulls liquid through its
-// pressure. MODEL.md saw negative pressure in the wall suck liquid through it.
+// pressure. docs/model.md saw negative pressure in the wall suck liquid through it.
 template <int Dim>
 void Simulation<Dim>::compute_pressure() {
   for (std::size_t i = 0; i < p_.size(); ++i) {

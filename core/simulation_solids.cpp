@@ -62,7 +62,7 @@ void Simulation<Dim>::build_particles() {
       reg.factor = reg.moving ? 1.0 : 0.0;
       reg.id_begin = static_cast<std::uint32_t>(p_.size());
       // A wall thinner than the pair force's range truncates the adhesion a
-      // liquid particle next to it feels (MODEL.md): legal, but worth a warning.
+      // liquid particle next to it feels (docs/model.md): legal, but worth a warning.
       int thin = b.cells[0];
       for (int d = 1; d < Dim; ++d) thin = std::min(thin, b.cells[d]);
       if (thin * L0 < range * (1 - 1e-9))

@@ -10,7 +10,7 @@ template <int Dim>
 using Vec = Eigen::Matrix<double, Dim, 1>;
 
 // Liquid particles move; solid particles are fixed or prescribed and never
-// moved by forces (MODEL.md, pair force: "i is always liquid").
+// moved by forces (docs/model.md, pair force: "i is always liquid").
 enum class Phase : std::uint8_t { liquid = 0, solid = 1 };
 inline constexpr int kPhaseCount = 2;
 

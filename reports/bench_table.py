@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Markdown table of `dca bench --out` files (bench/results/*.json).
+"""Markdown table of `dca bench --out` files (docs/results/data/bench/*.json).
 
     reports/bench_table.py FILE [FILE ...]
 

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Table of the fast Fig. 6 study written by scripts/fig6_fast.sh.
+"""Table of the fast Fig. 6 study written by scripts/experiments/fig6_fast.sh.
 
     reports/fig6_table.py OUT [REF_DIR ...]
 
 Every speed of OUT/speeds.txt, advancing and receding, eta* 0 and 0.003: theta_d
 from its run, or from the floor speed's run below OUT/floor.txt ("floor"). Where
 a REF_DIR holds a run of the same direction, speed and eta* (file name
-<tag>_<direction>_v<speed>_eta<eta>.json, e.g. from scripts/tube_sweep.sh), the
+<tag>_<direction>_v<speed>_eta<eta>.json, e.g. from scripts/experiments/tube_sweep.sh), the
 error theta_d - theta_ref is shown. Standard library only.
 """
 import glob

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Markdown table of capillary-tube runs written by scripts/tube_sweep.sh.
+"""Markdown table of capillary-tube runs written by scripts/experiments/tube_sweep.sh.
 
     reports/tube_table.py DIR [TAG ...]
 

@@ -1,4 +1,4 @@
-// Neighbour search against brute force (DESIGN.md, Tests), as sets of pairs, on
+// Neighbour search against brute force (docs/design.md, Tests), as sets of pairs, on
 // random clouds and on lattices whose points sit exactly on cell borders.
 #include <catch2/catch.hpp>
 

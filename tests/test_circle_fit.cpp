@@ -1,5 +1,5 @@
 // Contact-angle geometry (core/probes/circle_fit.hpp): synthetic sessile caps and
-// slit menisci with known angles (MODEL.md "Analytic checks": cos(theta) =
+// slit menisci with known angles (docs/model.md "Analytic checks": cos(theta) =
 // (y0 - yc) / R; slit R = w / (2 cos(theta))), with and without noise, the Kasa
 // bias the geometric fit removes, and degenerate inputs.
 //
@@ -38,7 +38,7 @@ constexpr double kR = 30 * kL0;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNoise = 0.3 * kL0;
 constexpr int kPoints = 40;
-// Arc length fitted "near the triple line" (MODEL.md scene 2). 20 L0 is about 2/3 R
+// Arc length fitted "near the triple line" (docs/model.md scene 2). 20 L0 is about 2/3 R
 // and 2.7 h; a 10 L0 arc has twice the scatter (about 2 degrees), see the Kasa test.
 constexpr double kNearArc = 20 * kL0;
 
@@ -204,7 +204,7 @@ TEST_CASE("contact_angle: noisy sessile caps are unbiased at the least-squares f
 
 TEST_CASE("fit_circle: the geometric refinement removes the Kasa bias on a short noisy arc",
           "[circle]") {
-  // MODEL.md: Kasa read 44 degrees where the geometric fit read 61-65 on short SPH
+  // docs/model.md: Kasa read 44 degrees where the geometric fit read 61-65 on short SPH
   // menisci. Here a 10 L0 arc at 60 degrees: Kasa's radius shrinks and its angle
   // reads ~15 degrees high.
   const double t = 60;
@@ -232,7 +232,7 @@ TEST_CASE("fit_circle: the geometric refinement removes the Kasa bias on a short
 }
 
 TEST_CASE("contact_angle_vertical: slit meniscus of radius w / (2 cos theta)", "[circle]") {
-  // MODEL.md scene 3: liquid 1.2 mm = 48 L0 wide between walls at x = 0 and x = w,
+  // docs/model.md scene 3: liquid 1.2 mm = 48 L0 wide between walls at x = 0 and x = w,
   // liquid below the meniscus, contact lines at y = 0. theta < 90: concave, centre
   // above, contact at the lower intersection; theta > 90: convex, centre below,
   // upper intersection. 90 degrees is a flat meniscus: no circle.

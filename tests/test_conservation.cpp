@@ -1,4 +1,4 @@
-// Conservation and rest-state checks on the SPH force sums (DESIGN.md, Tests):
+// Conservation and rest-state checks on the SPH force sums (docs/design.md, Tests):
 // pair forces conserve momentum to round-off; a lattice at rest has no interior
 // force; a pressure-only block released from rest stays local and bounded.
 #include <catch2/catch.hpp>

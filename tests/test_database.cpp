@@ -1,5 +1,5 @@
 // SQLite store handle (db/sqlite_db.hpp): WAL mode, persistence, and errors on a
-// file that is not a database (DESIGN.md, "Store").
+// file that is not a database (docs/design.md, "Store").
 #include <catch2/catch.hpp>
 
 #include <filesystem>

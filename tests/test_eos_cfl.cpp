@@ -1,5 +1,5 @@
 // Tait equation of state and CFL time-step limits against hand calculations
-// (MODEL.md "Equations": Eq. 5 and the time-step rules).
+// (docs/model.md "Equations": Eq. 5 and the time-step rules).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -97,7 +97,7 @@ TEST_CASE("Simulation: CFL limits after a step follow the current v_max and a_ma
   REQUIRE(vmax > 0);
   REQUIRE(amax > 0);
   const auto lim = sim.dt_limits();
-  // The rules of MODEL.md with the state the step left: closed forms, 1e-13
+  // The rules of docs/model.md with the state the step left: closed forms, 1e-13
   // (sqrt and the max over the same numbers).
   CHECK(lim.sound == Approx(0.25 * h / (c + vmax)).epsilon(1e-13));
   CHECK(lim.force == Approx(0.25 * std::sqrt(h / amax)).epsilon(1e-13));

@@ -25,7 +25,7 @@ Scene droplet(int nx, int ny, std::vector<std::string> extra = {}) {
 }  // namespace
 
 TEST_CASE("FreeDroplet: a 2:1 block flows into a circle", "[droplet][physics]") {
-  // A solid-like (frozen) force law keeps the block's corners; MODEL.md saw the
+  // A solid-like (frozen) force law keeps the block's corners; docs/model.md saw the
   // spline laws freeze at shape errors of 0.03-0.06. A liquid must round off.
   Scene s = droplet(36, 18, {"time.t_max=0.004", "stop.steady.t_min=1"});
   Simulation<2> sim(s);

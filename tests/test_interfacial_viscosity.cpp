@@ -103,7 +103,7 @@ TEST_CASE("InterfacialViscosity: Eq. 18 converts both ways and is recorded", "[i
   CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, es) == Approx(Ls));
   CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, kEta) == Approx(0).margin(1e-15));
   CHECK(std::isinf(InterfacialViscosity::slip_from_eta_star(kEta, kL0, 0.0)));
-  // The paper's eta* = 0.003 Pa s at L0 = 25 um, eta = 0.04: Ls = 154 um (MODEL.md).
+  // The paper's eta* = 0.003 Pa s at L0 = 25 um, eta = 0.04: Ls = 154 um (docs/model.md).
   CHECK(InterfacialViscosity::slip_from_eta_star(kEta, kL0, 0.003) ==
         Approx(154.17e-6).epsilon(1e-3));
   // A scene giving slip_length records eta_star, and the other way round.

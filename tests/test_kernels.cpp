@@ -1,4 +1,4 @@
-// Kernel properties (DESIGN.md, Tests): normalisation, gradient moment, symmetry,
+// Kernel properties (docs/design.md, Tests): normalisation, gradient moment, symmetry,
 // in 2D and 3D, and the discrete lattice density sum at the paper's resolution.
 #include <catch2/catch.hpp>
 
@@ -69,7 +69,7 @@ void ball_integrals(W&& w, G&& g, std::vector<double> breaks, double& mass,
           breaks);
 }
 
-// Mass of the untruncated Gaussian beyond q_c = r_c/h (kernels.hpp, MODEL.md Eq. 7):
+// Mass of the untruncated Gaussian beyond q_c = r_c/h (kernels.hpp, docs/model.md Eq. 7):
 //   2D: int_{q_c}^inf 2 q e^{-q^2} dq = e^{-q_c^2};
 //   3D: (4/sqrt(pi)) int_{q_c}^inf q^2 e^{-q^2} dq = erfc(q_c) + (2/sqrt(pi)) q_c e^{-q_c^2}.
 double gaussian_tail_mass(int dim, double qc) {
@@ -145,7 +145,7 @@ TEST_CASE("GaussianKernel: 3D normalisation and gradient moment to truncation er
 
 TEST_CASE("GaussianKernel: sigma_d matches the closed forms and W(0) = sigma_d", "[kernel]") {
   const double h = 7.5e-5;
-  // Exact closed forms from MODEL.md (Eq. 7); the only error is the last-bit
+  // Exact closed forms from docs/model.md (Eq. 7); the only error is the last-bit
   // rounding of pi^{3/2} (pow vs product), so 1e-15 relative.
   CHECK(GaussianKernel<2>{h}.sigma() == Approx(1.0 / (kPi * h * h)).epsilon(1e-15));
   CHECK(GaussianKernel<3>{h}.sigma() ==

@@ -1,4 +1,4 @@
-// Pair-force laws (MODEL.md, "What is known about the pair force"): shapes, the
+// Pair-force laws (docs/model.md, "What is known about the pair force"): shapes, the
 // zero-virial amplitudes and the mean-field surface tension against closed forms
 // and an independent quadrature.
 #include <catch2/catch.hpp>
@@ -69,7 +69,7 @@ TEST_CASE("TartakovskyPanchenko: auto amplitude A = 7.748 and zero mean-field vi
           "[pair_law]") {
   const auto tp = prepared(with_defaults<TartakovskyPanchenko>());
   REQUIRE(tp.A == 0.0);  // the default means "auto"
-  // MODEL.md: A = 7.748 (zero mean-field virial including the cut and shift),
+  // docs/model.md: A = 7.748 (zero mean-field virial including the cut and shift),
   // quoted to 4 digits: 0.1% covers the rounding of the quoted value.
   CHECK(tp.amp == Approx(7.748).epsilon(1e-3));
   // zero_virial_amplitude against an independent quadrature of
@@ -103,7 +103,7 @@ TEST_CASE("TartakovskyPanchenko: default mean-field gamma is 0.28 N/m at alpha1 
   const auto tp = prepared(with_defaults<TartakovskyPanchenko>());
   const double gamma = mean_field_gamma_per_alpha(tp, kL0) * 5.42e-4;
   CAPTURE(gamma);
-  // MODEL.md: S = 9.67e-4 gives mean-field gamma = 0.28 N/m. The 0.28 is quoted to
+  // docs/model.md: S = 9.67e-4 gives mean-field gamma = 0.28 N/m. The 0.28 is quoted to
   // two digits, so +-0.005 N/m (half a unit in the last digit).
   CHECK(gamma == Approx(0.28).margin(0.005));
   // And the library's Simpson integral equals an independent quadrature (1e-10).
@@ -119,7 +119,7 @@ TEST_CASE("PaperPotential: mean-field gamma matches n^2 alpha (D h2^3 - C h1^3) 
           "[pair_law]") {
   // For U = alpha [C w(r/h1) - D w(r/h2)] with int_0^2 q^2 w(q) dq = 1/4 (the
   // dimensionless spline), gamma = -n^2 int r^2 U dr = n^2 alpha (D h2^3 - C h1^3) / 4
-  // (MODEL.md). The force has kinks in its derivative at h_k and 2 h_k, where
+  // (docs/model.md). The force has kinks in its derivative at h_k and 2 h_k, where
   // Simpson's 4096 intervals drop to O(dx^3) ~ 1e-11 relative: tolerance 1e-8.
   const double n = 1 / (kL0 * kL0);
   auto check = [&](PaperPotential pp) {

@@ -1,4 +1,4 @@
-// Degenerate and bad scene inputs (DESIGN.md, Tests; "Scenes and studies"): every
+// Degenerate and bad scene inputs (docs/design.md, Tests; "Scenes and studies"): every
 // error is a SceneError naming the JSON pointer of the offending field.
 #include <catch2/catch.hpp>
 

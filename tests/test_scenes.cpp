@@ -1,5 +1,5 @@
 // Scene files: JSON round trip of the resolved scene, and a one-step smoke run
-// of every file in scenes/ (DESIGN.md, Tests; PySPH's "every example is smoke-run").
+// of every file in scenes/ (docs/design.md, Tests; PySPH's "every example is smoke-run").
 #include <catch2/catch.hpp>
 
 #include <algorithm>

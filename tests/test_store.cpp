@@ -1,6 +1,6 @@
 // The store (db/store.hpp): round trips of every record type, migration from
 // the version-1 schema, refusal of a newer schema, a run stored exactly once,
-// export tables (DESIGN.md "Store", issue: study manager).
+// export tables (docs/design.md "Store", issue: study manager).
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>

@@ -2,7 +2,7 @@
 // after Monaghan (1992), Annu. Rev. Astron. Astrophys. 30:543:
 //   Pi_ij = (-alpha cbar mu + beta mu^2) / rhobar   if v_ij . x_ij < 0, else 0,
 //   mu = h v_ij . x_ij / (r^2 + 0.01 h^2).
-// Its effective kinematic viscosity in 2D is about alpha h c / 8 (MODEL.md); it is
+// Its effective kinematic viscosity in 2D is about alpha h c / 8 (docs/model.md); it is
 // the only dissipation in the bulk, the material eta enters only Ca and Eq. 18.
 // With solid_pairs = 1 (default) it also acts between liquid and solid particles,
 // which gives a wall a tangential friction of its own; solid_pairs = 0 leaves the

@@ -1,5 +1,5 @@
 // Interfacial viscous force of Bao et al. (arXiv:1804.02770), Eqs. 16-19
-// (MODEL.md): for a liquid particle i and a solid particle j with r_ij <= L0,
+// (docs/model.md): for a liquid particle i and a solid particle j with r_ij <= L0,
 //   F_ij = -S eta* dv_t / (L0 / 2),   dv_t = dv - (dv . x_ij) x_ij / r_ij^2,
 // dv = v_i - v_j, S = L0 the contact length per unit depth in 2D, and eta* the
 // apparent interfacial viscosity, from a slip length Ls by Eq. 18:
@@ -12,7 +12,7 @@
 // What the paper leaves open is a scene option (weight):
 //  - hard (the paper): every solid j with r_ij <= radius (1 + tolerance). On a
 //    square lattice the nearest wall particle sits at exactly L0, so the test
-//    needs a tolerance; 1e-3 (relative) by default. MODEL.md measured that the
+//    needs a tolerance; 1e-3 (relative) by default. docs/model.md measured that the
 //    equilibrium stand-off of the first layer varies 0.8-1.25 L0, so this test
 //    switches on and off per particle and step.
 //  - first_layer: every liquid particle of the first layer gets the force once,

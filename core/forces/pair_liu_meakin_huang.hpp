@@ -4,7 +4,7 @@
 // w the dimensionless cubic spline of Eq. 15. The force itself (not a potential)
 // is the spline combination, so it has a hard core (F(0) > 0). C = 0 (default)
 // means zero mean-field virial, C = (h2/h1)^(dim+1). Kept as a named variant for
-// comparison; with a range of ~3 L0 it freezes (MODEL.md).
+// comparison; with a range of ~3 L0 it freezes (docs/model.md).
 #pragma once
 
 #include <array>

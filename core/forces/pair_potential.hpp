@@ -3,7 +3,7 @@
 //   U(r) = alpha_ij [ C W_e(r, h1) - D W_e(r, h2) ],  F_ij = -U'(r) r_hat_ij,
 // with W_e the dimensionless cubic spline (w(0) = 1), support 2 h_k. The paper
 // gives no C, D, h1, h2 (only h1, h2 <= 0.5 h). The defaults, C = (h2/h1)^2 D with
-// h1 = 0.33 h, h2 = 0.5 h, D = 0.02, are the only setting MODEL.md found stable;
+// h1 = 0.33 h, h2 = 0.5 h, D = 0.02, are the only setting docs/model.md found stable;
 // it is solid-like (see README), which is why it is not dca's default law.
 #pragma once
 

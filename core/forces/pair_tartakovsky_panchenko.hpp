@@ -4,7 +4,7 @@
 // (positive = repulsive), cut at r_c and shifted so that F(r_c) = 0. dca's default
 // law: its range (r_c = 3h = 9 L0) is smooth on the particle scale, so the
 // droplet flows as a liquid where the paper's short-range spline freezes
-// (MODEL.md, "What is known about the pair force"). A = 0 (the default) means
+// (docs/model.md, "What is known about the pair force"). A = 0 (the default) means
 // "choose A so that the mean-field virial at uniform density vanishes", which
 // leaves the bulk pressure to the equation of state (A = 7.748 at the defaults).
 #pragma once

@@ -4,7 +4,7 @@
 //   W_hat(q) = (1/32) (1 + 5q/2 + 2q^2) (2 - q)^5   (Wendland shape, W_hat(0) = 1),
 // for a liquid particle i and a solid particle j; beta = wall spacing / liquid
 // spacing (1 on dca's lattices). The paper only says "similar to Ref. [50]"
-// (MODEL.md); this is the form used with PySPH. K = 0.01 c^2 as MK2009 suggest,
+// (docs/model.md); this is the form used with PySPH. K = 0.01 c^2 as MK2009 suggest,
 // h_w = L0 so that it acts only within 2 L0 of a wall particle: a backstop
 // against penetration, much weaker at the equilibrium stand-off (~L0) than the
 // pair force's core.

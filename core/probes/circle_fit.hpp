@@ -1,4 +1,4 @@
-// Contact-angle geometry (MODEL.md "Measuring the meniscus", "Analytic checks"):
+// Contact-angle geometry (docs/model.md "Measuring the meniscus", "Analytic checks"):
 // a circle fitted to interface points, and the angle, measured through the liquid,
 // between a straight wall and the circle's tangent where the two meet. Pure
 // functions on 2D points; no engine types, so the engine's probes and the tests
@@ -6,7 +6,7 @@
 //
 // The fit is geometric (orthogonal distances), not algebraic: the algebraic
 // (Kasa) fit minimises (|p - c|^2 - R^2)^2, which weights points by ~R and
-// shrinks the radius on short noisy arcs; MODEL.md measured a 15-20 degree bias
+// shrinks the radius on short noisy arcs; docs/model.md measured a 15-20 degree bias
 // on the short zig-zag menisci of SPH. Kasa is kept only as the starting point.
 #pragma once
 
@@ -61,7 +61,7 @@ struct ContactAngle {
 ContactAngle contact_angle(const Circle& c, double y_wall, bool right_side,
                            double y_liquid_side_sign = +1);
 
-// Vertical wall x = x_wall (the capillary tube's side walls, MODEL.md scene 3),
+// Vertical wall x = x_wall (the capillary tube's side walls, docs/model.md scene 3),
 // the liquid on its +x side (liquid_on_positive_x_side: the left wall) or -x side
 // (the right wall), and the liquid *below* the meniscus, as in the tube where it
 // stands on the bottom substrate. The contact point is the upper or lower

@@ -1,4 +1,4 @@
-// Free-droplet measurement (MODEL.md scene 1): gamma = P_bulk R / (Dim - 1),
+// Free-droplet measurement (docs/model.md scene 1): gamma = P_bulk R / (Dim - 1),
 // Young-Laplace (Eq. 21) with the outside at zero pressure. P_bulk is the mean of
 // the EOS pressure plus the pair-force virial pressure over the bulk region
 // (r < R - margin from the centroid), excluding the edge where the SPH density is

@@ -1,4 +1,4 @@
-// Sessile-droplet contact angle (MODEL.md scene 2; Bao et al. Sec. 3.1, Fig. 4a).
+// Sessile-droplet contact angle (docs/model.md scene 2; Bao et al. Sec. 3.1, Fig. 4a).
 // Interface: liquid particles whose kernel sum sum_j (m_j/rho_j) W_ij, over liquid
 // and solid neighbours, is below surface_threshold (a free surface leaves part of
 // the kernel empty; next to a wall the solids fill it), and of those the

@@ -1,4 +1,4 @@
-// Slip-channel probe (MODEL.md "Analytic checks"): a liquid layer sheared between
+// Slip-channel probe (docs/model.md "Analytic checks"): a liquid layer sheared between
 // two walls moving tangentially (x) at U_bottom and U_top. In the steady state the
 // profile is linear, u(y) = a + b y, and a Navier slip length on each wall is
 //   Ls_bottom = (u(y_bottom) - U_bottom) / b,   Ls_top = (U_top - u(y_top)) / b,

@@ -1,4 +1,4 @@
-// Capillary-tube meniscus probe (MODEL.md scene 3; Bao et al. Sec. 3.2). The
+// Capillary-tube meniscus probe (docs/model.md scene 3; Bao et al. Sec. 3.2). The
 // interface is the top liquid particle of each column of width L0 between the
 // walls, leaving out the first exclude_layers columns next to each wall (the
 // paper excludes the first three liquid layers); one circle is fitted to it

@@ -7,7 +7,7 @@
 #     and stable samples from SKIP m of travel on (0.3 mm, as the literal runs);
 #   - speeds below FLOOR take the FLOOR run's angle (rate-independent regime).
 # Two runs at a time, one thread each. reports/fig6_table.py OUT prints the table.
-#   scripts/fig6_fast.sh OUT [FLOOR_M_PER_S] [STOP_SE] [SKIP] [STOP_WINDOW_S]
+#   scripts/experiments/fig6_fast.sh OUT [FLOOR_M_PER_S] [STOP_SE] [SKIP] [STOP_WINDOW_S]
 # README "The paper's Fig. 6 study in 17 minutes" ran it with the defaults.
 set -euo pipefail
 out=$1 floor=${2:-0.0016} stop_se=${3:-0.2} skip=${4:-3e-4} window=${5:-0}

@@ -2,7 +2,7 @@
 # Speed levers against their error (README "Measured: speed against error"):
 # each run is the scene with one lever changed; `ref_*` / `drop_ref` are the
 # references. One thread per run, two lanes in parallel; results in OUT.
-#   scripts/levers.sh OUT
+#   scripts/experiments/levers.sh OUT
 set -euo pipefail
 out=$1
 dca=${DCA:-build/cli/dca}
