@@ -7,7 +7,9 @@
 
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
+#include "core/options.hpp"
 #include "core/scene.hpp"
+#include "core/scene_io/aliases.hpp"
 #include "core/scene_io/scene_json.hpp"
 
 using nlohmann::json;
@@ -121,6 +123,25 @@ int cmd_params(const Common& c) {
   print_params<TubeProbeSpec>("probes.tube", out, t);
   print_params<SteadySpec>("stop.steady", out, t);
   print_params<VtkSpec>("output.vtk", out, t);
+  // Enumerated options and short names: the tables parsing and --set read.
+  if (t) std::printf("\nenumerated options (the first value is the default):\n");
+  for (const auto& o : scene_options()) {
+    json values = json::array();
+    if (t) std::printf("  %-40s %s\n", o.key.c_str(), o.description.c_str());
+    for (const auto& [name, description] : o.values) {
+      if (t) std::printf("      %-36s %s\n", name.c_str(), description.c_str());
+      values.push_back({{"name", name}, {"description", description}});
+    }
+    out.push_back({{"key", o.key},
+                   {"default", o.default_name},
+                   {"allowed", values},
+                   {"description", o.description}});
+  }
+  if (t) std::printf("\nshort names (--set NAME=VALUE and study specs):\n");
+  for (const auto& a : scene_aliases()) {
+    if (t) std::printf("  %-40s %s\n", std::string(a.name).c_str(), std::string(a.path).c_str());
+    out.push_back({{"alias", a.name}, {"key", a.path}});
+  }
   if (c.json_out) std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -36,7 +36,8 @@ add_library(dca_core
 target_link_libraries(dca_core PUBLIC dca_core_headers dca_version OpenMP::OpenMP_CXX)
 
 # scene_io: scene JSON <-> typed Scene, with validation by JSON path.
-add_library(dca_scene_io scene_io/scene_json.cpp scene_io/scene_to_json.cpp scene_io/overrides.cpp)
+add_library(dca_scene_io scene_io/scene_json.cpp scene_io/scene_to_json.cpp scene_io/overrides.cpp
+  scene_io/scene_options.cpp scene_io/aliases.cpp)
 target_link_libraries(dca_scene_io PUBLIC dca_core_headers nlohmann_json::nlohmann_json)
 # The pair loops compute every force in every lane and select (cond ? f : 0);
 # without this GCC refuses to speculate divisions in float and leaves the loop

@@ -14,6 +14,7 @@
 #include "core/forces/laminar_viscosity_morris.hpp"
 #include "core/forces/pair_force.hpp"
 #include "core/forces/wall_repulsion.hpp"
+#include "core/options.hpp"
 #include "core/params.hpp"
 #include "core/probes/sessile_probe.hpp"
 #include "core/probes/slip_probe.hpp"
@@ -46,8 +47,15 @@ struct Resolution {
   double h() const { return h_over_L0 * L0; }
 };
 
+enum class KernelType { gaussian };
+inline constexpr EnumOption<KernelType, 1> kKernelTypeOption{
+    "kernel.type",
+    "kernel",
+    "the SPH kernel",
+    {{{"gaussian", KernelType::gaussian, "W = sigma exp(-r^2/h^2), cut at cutoff_over_h h"}}}};
+
 struct KernelSpec {
-  std::string type = "gaussian";  // only the Gaussian drives the SPH sums for now
+  KernelType type = KernelType::gaussian;  // only the Gaussian drives the SPH sums for now
   double cutoff_over_h;
   static constexpr std::array<ParamSpec<KernelSpec>, 1> kParams{{
       {"cutoff_over_h", "-", 3.0, 1.0, 6.0, false, false, "kernel cut-off r_c / h",
@@ -60,6 +68,12 @@ struct KernelSpec {
 // "float" evaluates the pair terms in single precision (positions relative to
 // the grid origin) and accumulates each particle's sums in float too.
 enum class Precision { double_, float_ };
+inline constexpr EnumOption<Precision, 2> kPrecisionOption{
+    "numerics.pair_precision",
+    "precision",
+    "arithmetic of the pair terms and their per-particle sums",
+    {{{"double", Precision::double_, "double precision"},
+      {"float", Precision::float_, "single precision (positions relative to the grid origin)"}}}};
 // mass_scaling k (inertia scaling for the Stokes regime): rho0 -> k rho0,
 // c -> c / sqrt(k) (so c^2 rho0 and the pressures stay), g -> g / k (rho g
 // stays), Monaghan alpha -> alpha / sqrt(k) (its viscosity rho alpha h c / 8
@@ -125,6 +139,12 @@ struct PairStrengthParams {  // alpha1/alpha2 declared once for every law
 // 2 max(P_i,0)/rho_i^2; measured to keep particles near the wall agitated
 // (v_rms ~0.1 m/s on the quick sessile drop, against ~1e-4 m/s symmetric).
 enum class WallPressure { symmetric, mirror };
+inline constexpr EnumOption<WallPressure, 2> kWallPressureOption{
+    "forces.pressure.wall",
+    "mode",
+    "the pressure term of a liquid-solid pair",
+    {{{"symmetric", WallPressure::symmetric, "Eq. 9 with the solid's own pressure, floored at 0"},
+      {"mirror", WallPressure::mirror, "the liquid's own pressure for the wall's, 2 max(P_i,0)/rho_i^2"}}}};
 
 struct Forces {
   bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests
@@ -154,6 +174,12 @@ struct Block {
 // /time/t_max if that is earlier). A receding run starts with the substrate and
 // the liquid raised by `travel`, so both directions sweep the same stretch of wall.
 enum class Direction { advancing, receding };
+inline constexpr EnumOption<Direction, 2> kDirectionOption{
+    "substrate.direction",
+    "direction",
+    "which way the substrate moves",
+    {{{"advancing", Direction::advancing, "up: the liquid advances over the wall"},
+      {"receding", Direction::receding, "down: the liquid recedes (starts raised by travel)"}}}};
 struct SubstrateSpec {
   double block, speed, travel, settle, ramp;
   Direction direction = Direction::advancing;
@@ -231,6 +257,12 @@ struct VtkSpec {
 // density and, through the EOS, a tension). continuity: d rho_i / dt =
 // sum_j m_j v_ij . grad_i W_ij (Monaghan 1992), which has no free-surface deficit.
 enum class DensityMethod { summation, continuity };
+inline constexpr EnumOption<DensityMethod, 2> kDensityOption{
+    "density",
+    "density method",
+    "how density is obtained",
+    {{{"summation", DensityMethod::summation, "Eq. 8, rho_i = sum_j m_j W_ij (the paper)"},
+      {"continuity", DensityMethod::continuity, "d rho_i/dt = sum_j m_j v_ij . grad_i W_ij"}}}};
 
 struct Scene {
   std::string name = "scene";

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
 
 #include "core/errors.hpp"
+#include "core/scene_io/aliases.hpp"
 #include "core/scene_io/json_fields.hpp"
 #include "core/scene_io/scene_json.hpp"
 
@@ -15,18 +15,6 @@ namespace dca::studies {
 namespace {
 
 namespace jf = core::json_fields;
-
-const std::map<std::string, std::string>& short_names() {
-  static const std::map<std::string, std::string> m{
-      {"alpha1", "forces.pair_force.alpha1"},
-      {"alpha2", "forces.pair_force.alpha2"},
-      {"eta_star", "forces.interfacial_viscosity.eta_star"},
-      {"slip_length", "forces.interfacial_viscosity.slip_length"},
-      {"eta", "material.eta"},
-      {"speed", "substrate.speed"},
-      {"direction", "substrate.direction"}};
-  return m;
-}
 
 // Runs f; a SceneError from the json_fields helpers becomes a SpecError with the label.
 template <class F>
@@ -130,10 +118,7 @@ const char* to_string(StudyType t) {
   return "sweep";
 }
 
-std::string expand_param(const std::string& name) {
-  const auto it = short_names().find(name);
-  return it == short_names().end() ? name : it->second;
-}
+std::string expand_param(const std::string& name) { return core::expand_alias(name); }
 
 StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std::string& label) {
   return with_label(label, [&] {

@@ -48,7 +48,7 @@ struct StudySpec {
   nlohmann::json source;         // the spec as given, for the store
 };
 
-// Short names a spec may use for the knobs turned most often.
+// A short name's scene path (core/scene_io/aliases.hpp, shared with --set).
 std::string expand_param(const std::string& name);
 
 // Throws SpecError naming the JSON path, the allowed values or range.

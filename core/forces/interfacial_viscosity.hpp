@@ -34,6 +34,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/options.hpp"
 #include "core/params.hpp"
 
 namespace dca::core {
@@ -43,6 +44,13 @@ struct NoInterfacialViscosity {
 };
 
 enum class InterfacialWeight { hard, first_layer };
+inline constexpr EnumOption<InterfacialWeight, 2> kInterfacialWeightOption{
+    "forces.interfacial_viscosity.weight",
+    "weight",
+    "which liquid-solid pairs carry the force",
+    {{{"hard", InterfacialWeight::hard, "every solid within radius (1 + tolerance) (the paper)"},
+      {"first_layer", InterfacialWeight::first_layer,
+       "each first-layer liquid particle once, weighted by its nearest solid's distance"}}}};
 
 struct InterfacialViscosity {
   static constexpr bool enabled = true;

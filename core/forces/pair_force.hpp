@@ -10,6 +10,7 @@
 #include "core/forces/pair_liu_meakin_huang.hpp"
 #include "core/forces/pair_potential.hpp"
 #include "core/forces/pair_tartakovsky_panchenko.hpp"
+#include "core/options.hpp"
 #include "core/types.hpp"
 
 namespace dca::core {
@@ -26,6 +27,15 @@ struct NoPairForce {
 };
 
 using PairLaw = std::variant<NoPairForce, TartakovskyPanchenko, PaperPotential, LiuMeakinHuang>;
+// /forces/pair_force/law: the value is the law's index in PairLaw (each name is
+// its law's kName; tests/test_options.cpp checks that they agree).
+inline constexpr EnumOption<std::size_t, 3> kPairLawOption{
+    "forces.pair_force.law",
+    "law",
+    "the pair force's shape",
+    {{{TartakovskyPanchenko::kName, 1, "Tartakovsky & Panchenko (2016), difference of two Gaussians (dca's default)"},
+      {PaperPotential::kName, 2, "the paper's Eqs. 13-15, a potential of two cubic splines"},
+      {LiuMeakinHuang::kName, 3, "Liu, Meakin & Huang (2006), combination of cubic splines"}}}};
 
 // alpha_ij by phase pair (J): liquid-liquid alpha1, liquid-solid alpha2. Rows
 // for solid i are zero because solids are not moved by forces.

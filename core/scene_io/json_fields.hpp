@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/options.hpp"
 #include "core/params.hpp"
 
 namespace dca::core::json_fields {
@@ -109,6 +110,15 @@ inline std::string string_at(const json& v, const std::string& path) {
   if (!v.is_string())
     throw SceneError(path, std::string("expected a string, got ") + v.type_name());
   return v.get<std::string>();
+}
+
+// The value of an enumerated option; an unknown name lists the allowed ones.
+template <class E, std::size_t N>
+E enum_at(const json& v, const std::string& path, const EnumOption<E, N>& option) {
+  const std::string name = string_at(v, path);
+  if (const auto e = option.find(name)) return *e;
+  throw SceneError(path, "unknown " + std::string(option.noun) + " '" + name +
+                             "'; allowed: " + option.allowed());
 }
 
 template <class A>

@@ -1,28 +1,26 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/scene_io/aliases.hpp"
 #include "core/scene_io/scene_json.hpp"
 
 namespace dca::core {
 
-// Short names for the knobs a sweep turns most: eta_star and slip_length (one
-// replaces the other, as a scene gives exactly one) and the substrate direction.
+// A short name (aliases.hpp) stands for its scene path. eta_star and
+// slip_length replace one another, as a scene gives exactly one of them.
 void apply_override(nlohmann::json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError("", "override '" + assignment + "' is not of the form key.path=value");
-  std::string key = assignment.substr(0, eq);
+  const std::string key = expand_alias(assignment.substr(0, eq));
   const std::string text = assignment.substr(eq + 1);
-  if (key == "eta_star" || key == "slip_length" || key == "forces.interfacial_viscosity.eta_star" ||
+  if (key == "forces.interfacial_viscosity.eta_star" ||
       key == "forces.interfacial_viscosity.slip_length") {
     const bool eta = key.ends_with("eta_star");
-    key = std::string("forces.interfacial_viscosity.") + (eta ? "eta_star" : "slip_length");
     if (j.is_object() && j.contains("forces") && j["forces"].is_object() &&
         j["forces"].contains("interfacial_viscosity") &&
         j["forces"]["interfacial_viscosity"].is_object())
       j["forces"]["interfacial_viscosity"].erase(eta ? "slip_length" : "eta_star");
-  } else if (key == "direction") {
-    key = "substrate.direction";
   }
   nlohmann::json value;
   try {

@@ -15,12 +15,22 @@ namespace {
 using nlohmann::json;
 using namespace json_fields;
 
-const std::vector<std::string> kLawNames = {"tartakovsky_panchenko", "paper_potential",
-                                            "liu_meakin_huang"};
+// The law at index `index` of PairLaw, its parameters read from `own`.
+template <std::size_t I = 1>
+PairLaw parse_law(std::size_t index, const json& own, const std::string& path,
+                  const std::vector<std::string>& extra) {
+  if constexpr (I < std::variant_size_v<PairLaw>) {
+    if (index == I) return parse_params<std::variant_alternative_t<I, PairLaw>>(own, path, extra);
+    return parse_law<I + 1>(index, own, path, extra);
+  } else {
+    throw SceneError(path + "/law", "no law at index " + std::to_string(index));
+  }
+}
 
 PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   require_object(j, path);
-  const std::string law = j.contains("law") ? string_at(j["law"], path + "/law") : kLawNames[0];
+  const std::size_t law =
+      j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption) : kPairLawOption.default_value();
   std::vector<std::string> extra = {"law"};
   for (const auto& s : PairStrengthParams::kParams) extra.emplace_back(s.name);
   PairForceSpec spec;
@@ -34,16 +44,7 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   }
   const auto st = parse_params<PairStrengthParams>(strengths, path);
   spec.strengths = {st.alpha1, st.alpha2};
-  if (law == "tartakovsky_panchenko")
-    spec.law = parse_params<TartakovskyPanchenko>(own, path, extra);
-  else if (law == "paper_potential")
-    spec.law = parse_params<PaperPotential>(own, path, extra);
-  else if (law == "liu_meakin_huang")
-    spec.law = parse_params<LiuMeakinHuang>(own, path, extra);
-  else
-    throw SceneError(path + "/law",
-                     "unknown law '" + law +
-                         "'; known: tartakovsky_panchenko, paper_potential, liu_meakin_huang");
+  spec.law = parse_law(law, own, path, extra);
   return spec;
 }
 
@@ -56,15 +57,8 @@ InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
   if (has_eta == has_ls)
     throw SceneError(path, "give exactly one of eta_star (Pa s) and slip_length (m)");
   iv.slip_given = has_ls;
-  if (j.contains("weight")) {
-    const std::string w = string_at(j["weight"], path + "/weight");
-    if (w == "hard")
-      iv.weight = InterfacialWeight::hard;
-    else if (w == "first_layer")
-      iv.weight = InterfacialWeight::first_layer;
-    else
-      throw SceneError(path + "/weight", "unknown weight '" + w + "'; known: hard, first_layer");
-  }
+  if (j.contains("weight"))
+    iv.weight = enum_at(j["weight"], path + "/weight", kInterfacialWeightOption);
   if (!(iv.layer_zero_over_L0 > iv.layer_full_over_L0))
     throw SceneError(path + "/layer_zero_over_L0", "must exceed layer_full_over_L0");
   return iv;
@@ -113,35 +107,17 @@ Scene parse_scene(const json& j) {
   if (j.contains("kernel")) {
     s.kernel = parse_params<KernelSpec>(j["kernel"], "/kernel", {"type"});
     if (j["kernel"].contains("type"))
-      s.kernel.type = string_at(j["kernel"]["type"], "/kernel/type");
-    if (s.kernel.type != "gaussian")
-      throw SceneError("/kernel/type", "unknown kernel '" + s.kernel.type + "'; known: gaussian");
+      s.kernel.type = enum_at(j["kernel"]["type"], "/kernel/type", kKernelTypeOption);
   }
   if (j.contains("numerics")) {
     s.numerics = parse_params<NumericsSpec>(j["numerics"], "/numerics", {"pair_precision"});
-    if (j["numerics"].contains("pair_precision")) {
-      const std::string pr = string_at(j["numerics"]["pair_precision"], "/numerics/pair_precision");
-      if (pr == "double")
-        s.numerics.pair_precision = Precision::double_;
-      else if (pr == "float")
-        s.numerics.pair_precision = Precision::float_;
-      else
-        throw SceneError("/numerics/pair_precision",
-                         "unknown precision '" + pr + "'; allowed: double, float");
-    }
+    if (j["numerics"].contains("pair_precision"))
+      s.numerics.pair_precision =
+          enum_at(j["numerics"]["pair_precision"], "/numerics/pair_precision", kPrecisionOption);
   }
   if (j.contains("stability"))
     s.stability = parse_params<StabilitySpec>(j["stability"], "/stability");
-  if (j.contains("density")) {
-    const std::string d = string_at(j["density"], "/density");
-    if (d == "summation")
-      s.density = DensityMethod::summation;
-    else if (d == "continuity")
-      s.density = DensityMethod::continuity;
-    else
-      throw SceneError("/density",
-                       "unknown density method '" + d + "'; known: summation, continuity");
-  }
+  if (j.contains("density")) s.density = enum_at(j["density"], "/density", kDensityOption);
   if (!j.contains("forces"))
     throw SceneError("/forces", "required: the forces the scene uses, by name");
   {
@@ -152,16 +128,9 @@ Scene parse_scene(const json& j) {
     s.forces.pressure = f.contains("pressure");
     if (s.forces.pressure) {
       check_keys(f["pressure"], "/forces/pressure", {"wall"});
-      if (f["pressure"].contains("wall")) {
-        const std::string w = string_at(f["pressure"]["wall"], "/forces/pressure/wall");
-        if (w == "mirror")
-          s.forces.wall_pressure = WallPressure::mirror;
-        else if (w == "symmetric")
-          s.forces.wall_pressure = WallPressure::symmetric;
-        else
-          throw SceneError("/forces/pressure/wall",
-                           "unknown mode '" + w + "'; known: mirror, symmetric");
-      }
+      if (f["pressure"].contains("wall"))
+        s.forces.wall_pressure =
+            enum_at(f["pressure"]["wall"], "/forces/pressure/wall", kWallPressureOption);
     }
     if (f.contains("artificial_viscosity"))
       s.forces.artificial_viscosity = parse_params<MonaghanViscosity>(
@@ -212,15 +181,7 @@ Scene parse_scene(const json& j) {
       const json& b = g["blocks"][k];
       check_keys(b, p, {"phase", "origin", "cells", "velocity", "start_time"});
       Block blk;
-      if (b.contains("phase")) {
-        const std::string ph = string_at(b["phase"], p + "/phase");
-        if (ph == "liquid")
-          blk.phase = Phase::liquid;
-        else if (ph == "solid")
-          blk.phase = Phase::solid;
-        else
-          throw SceneError(p + "/phase", "unknown phase '" + ph + "'; known: liquid, solid");
-      }
+      if (b.contains("phase")) blk.phase = enum_at(b["phase"], p + "/phase", kPhaseOption);
       if (!b.contains("cells")) throw SceneError(p + "/cells", "required: particles per axis");
       const auto cells = array_at<std::array<double, 2>>(b["cells"], p + "/cells", 2, true, 1, 1e5);
       if (cells[0] * cells[1] > 5e7)
@@ -270,16 +231,8 @@ Scene parse_scene(const json& j) {
   if (j.contains("substrate")) {
     const json& sj = j["substrate"];
     SubstrateSpec sub = parse_params<SubstrateSpec>(sj, "/substrate", {"direction"});
-    if (sj.contains("direction")) {
-      const std::string d = string_at(sj["direction"], "/substrate/direction");
-      if (d == "advancing")
-        sub.direction = Direction::advancing;
-      else if (d == "receding")
-        sub.direction = Direction::receding;
-      else
-        throw SceneError("/substrate/direction",
-                         "unknown direction '" + d + "'; known: advancing, receding");
-    }
+    if (sj.contains("direction"))
+      sub.direction = enum_at(sj["direction"], "/substrate/direction", kDirectionOption);
     const auto k = static_cast<std::size_t>(sub.block);
     if (k >= s.blocks.size() || s.blocks[k].phase != Phase::solid)
       throw SceneError("/substrate/block", "must index a solid block of /geometry/blocks (0.." +

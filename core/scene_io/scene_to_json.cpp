@@ -21,15 +21,13 @@ json scene_to_json(const Scene& s) {
   j["material"] = params_to_json(s.material);
   j["resolution"] = params_to_json(s.resolution);
   j["kernel"] = params_to_json(s.kernel);
-  j["kernel"]["type"] = s.kernel.type;
+  j["kernel"]["type"] = kKernelTypeOption.name_of(s.kernel.type);
   j["numerics"] = params_to_json(s.numerics);
-  j["numerics"]["pair_precision"] =
-      s.numerics.pair_precision == Precision::float_ ? "float" : "double";
-  j["density"] = s.density == DensityMethod::summation ? "summation" : "continuity";
+  j["numerics"]["pair_precision"] = kPrecisionOption.name_of(s.numerics.pair_precision);
+  j["density"] = kDensityOption.name_of(s.density);
   json f = json::object();
   if (s.forces.pressure)
-    f["pressure"] = {
-        {"wall", s.forces.wall_pressure == WallPressure::mirror ? "mirror" : "symmetric"}};
+    f["pressure"] = {{"wall", kWallPressureOption.name_of(s.forces.wall_pressure)}};
   if (s.forces.artificial_viscosity)
     f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
   if (s.forces.laminar_viscosity)
@@ -39,7 +37,7 @@ json scene_to_json(const Scene& s) {
     const auto& iv = *s.forces.interfacial_viscosity;
     json o = params_to_json(iv);
     o.erase(iv.slip_given ? "eta_star" : "slip_length");
-    o["weight"] = iv.weight == InterfacialWeight::hard ? "hard" : "first_layer";
+    o["weight"] = kInterfacialWeightOption.name_of(iv.weight);
     f["interfacial_viscosity"] = o;
   }
   if (s.forces.pair_force) {
@@ -65,7 +63,7 @@ json scene_to_json(const Scene& s) {
   j["forces"] = f;
   json blocks = json::array();
   for (const auto& b : s.blocks)
-    blocks.push_back({{"phase", b.phase == Phase::liquid ? "liquid" : "solid"},
+    blocks.push_back({{"phase", kPhaseOption.name_of(b.phase)},
                       {"origin", {b.origin[0], b.origin[1]}},
                       {"cells", {b.cells[0], b.cells[1]}},
                       {"velocity", {b.velocity[0], b.velocity[1]}},
@@ -86,8 +84,7 @@ json scene_to_json(const Scene& s) {
   if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
   if (s.substrate) {
     j["substrate"] = params_to_json(*s.substrate);
-    j["substrate"]["direction"] =
-        s.substrate->direction == Direction::advancing ? "advancing" : "receding";
+    j["substrate"]["direction"] = kDirectionOption.name_of(s.substrate->direction);
   }
   j["output"]["vtk"] = params_to_json(s.vtk);
   j["output"]["vtk"]["dir"] = s.vtk.dir;
