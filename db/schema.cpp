@@ -95,10 +95,17 @@ CREATE TABLE snapshots (
 );
 )sql";
 
+// Version 4: the physics version of each run (core/physics_version.hpp); 0
+// for runs stored before it was recorded, whose hashes a current dca no longer
+// produces, so they are kept but never reused.
+const char* const kSchemaV4 = R"sql(
+ALTER TABLE runs ADD COLUMN physics_version INTEGER NOT NULL DEFAULT 0;
+)sql";
+
 }  // namespace
 
 const std::vector<const char*>& schema_migrations() {
-  static const std::vector<const char*> m{kSchemaV1, kSchemaV2, kSchemaV3};
+  static const std::vector<const char*> m{kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4};
   return m;
 }
 

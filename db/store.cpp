@@ -97,11 +97,13 @@ RunRecord read_run(Statement& st) {
   r.detail = st.column_text(c++);
   r.summary_json = st.column_text(c++);
   r.warnings_json = st.column_text(c++);
+  r.physics_version = static_cast<int>(st.column_int(c++));
   return r;
 }
 const char* const kRunColumns =
     "id, hash, scene_name, scene_json, engine_version, git_hash, build_type, threads, started, "
-    "finished, wall_s, steps, t_end, particles, termination, detail, summary_json, warnings_json";
+    "finished, wall_s, steps, t_end, particles, termination, detail, summary_json, warnings_json, "
+    "physics_version";
 
 }  // namespace
 
@@ -213,13 +215,13 @@ std::int64_t Store::store_run(const RunRecord& r, const std::vector<SampleRecord
     Statement ins(db_,
                   "INSERT INTO runs (hash, scene_name, scene_json, engine_version, git_hash, "
                   "build_type, threads, started, finished, wall_s, steps, t_end, particles, "
-                  "termination, detail, summary_json, warnings_json) VALUES "
-                  "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                  "termination, detail, summary_json, warnings_json, physics_version) VALUES "
+                  "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     ins.bind(1, r.hash).bind(2, r.scene_name).bind(3, r.scene_json).bind(4, r.engine_version);
     ins.bind(5, r.git_hash).bind(6, r.build_type).bind(7, r.threads).bind(8, r.started);
     ins.bind(9, r.finished).bind(10, r.wall_s).bind(11, r.steps).bind(12, r.t_end);
     ins.bind(13, r.particles).bind(14, r.termination).bind(15, r.detail);
-    ins.bind(16, r.summary_json).bind(17, r.warnings_json);
+    ins.bind(16, r.summary_json).bind(17, r.warnings_json).bind(18, r.physics_version);
     ins.run();
     id = db_.last_insert_id();
     std::string sql = "INSERT INTO samples (run_id, seq, t, step";

@@ -17,10 +17,11 @@ namespace dca::db {
 
 struct RunRecord {
   std::int64_t id = 0;
-  std::string hash;  // SHA-256 of the canonical resolved scene + engine version
+  std::string hash;  // SHA-256 of the canonical resolved scene + physics version
   std::string scene_name;
   std::string scene_json;  // the fully resolved scene
   std::string engine_version, git_hash, build_type;
+  int physics_version = 0;  // core::kPhysicsVersion of the engine that ran it
   int threads = 0;
   std::string started, finished;  // UTC, ISO 8601
   double wall_s = 0, t_end = 0;
@@ -74,7 +75,7 @@ struct Table {
 
 class Store {
  public:
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
 
   // Opens or creates the store and migrates it to kSchemaVersion. Throws
   // DbError for a file that is not SQLite, or whose schema is newer than this

@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "core/scene_io/scene_json.hpp"
+#include "core/physics_version.hpp"
 #include "core/version.hpp"
 #include "studies/calibration_json.hpp"
 #include "studies/sha256.hpp"
@@ -63,7 +64,8 @@ json model_of(const core::Scene& s) {
 }
 
 std::string run_hash(const core::Scene& s) {
-  return sha256_hex(std::string("dca ") + core::version() + "\n" + canonical_scene(s).dump());
+  return sha256_hex("dca physics " + std::to_string(core::kPhysicsVersion) + "\n" +
+                    canonical_scene(s).dump());
 }
 
 Plan plan_study(const StudySpec& spec, db::Store* store) {

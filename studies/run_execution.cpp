@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
+#include "core/physics_version.hpp"
 #include "core/version.hpp"
 
 using nlohmann::json;
@@ -59,6 +60,7 @@ db::RunRecord record_of(const PlannedRun& p, const core::RunResult& r, int threa
   scene.erase("threads");
   rec.scene_json = scene.dump();
   rec.engine_version = core::version();
+  rec.physics_version = core::kPhysicsVersion;
   rec.git_hash = core::git_hash();
   rec.build_type = core::build_type();
   rec.threads = threads;

@@ -41,6 +41,7 @@ json run_to_message(std::size_t index, const ExecutedRun& e) {
                    {"scene_name", r.scene_name},
                    {"scene_json", r.scene_json},
                    {"engine_version", r.engine_version},
+                   {"physics_version", r.physics_version},
                    {"git_hash", r.git_hash},
                    {"build_type", r.build_type},
                    {"threads", r.threads},
@@ -84,6 +85,7 @@ ExecutedRun run_from_message(const json& j) {
     rec.scene_name = r.at("scene_name");
     rec.scene_json = r.at("scene_json");
     rec.engine_version = r.at("engine_version");
+    rec.physics_version = r.at("physics_version");
     rec.git_hash = r.at("git_hash");
     rec.build_type = r.at("build_type");
     rec.threads = r.at("threads");
