@@ -39,17 +39,10 @@ int cmd_force_profile(const std::string& path, const std::vector<std::string>& s
                       const Common& c) {
   dca::core::Scene scene = dca::core::load_scene(path, sets);
   if (!scene.forces.pair_force) throw std::invalid_argument("the scene has no pair_force");
-  dca::core::PairLaw law = scene.forces.pair_force->law;
   const double L0 = scene.resolution.L0, h = scene.resolution.h();
   const double alpha1 = scene.forces.pair_force->strengths.alpha1;
-  std::visit(
-      [&](auto& l) {
-        if constexpr (!std::is_same_v<std::decay_t<decltype(l)>, dca::core::NoPairForce>) {
-          l.dim = 2;
-          l.prepare(h, L0);
-        }
-      },
-      law);
+  const dca::core::PreparedPairLaw law =
+      dca::core::prepare_law(scene.forces.pair_force->law, h, L0, 2);
   const auto fp = dca::core::force_profile(law);
   const double per_alpha_gamma = dca::core::mean_field_gamma_per_alpha(law, L0);
   const double virial = dca::core::mean_field_virial_per_alpha(law, L0);
@@ -106,15 +99,17 @@ int cmd_params(const Common& c) {
   print_params<KernelSpec>("kernel", out, t);
   print_params<NumericsSpec>("numerics", out, t);
   print_params<StabilitySpec>("stability", out, t);
-  print_params<MonaghanViscosity>("forces.artificial_viscosity", out, t);
-  print_params<MorrisViscosity>("forces.laminar_viscosity", out, t);
-  print_params<InterfacialViscosity>("forces.interfacial_viscosity", out, t);
-  print_params<PairStrengthParams>("forces.pair_force", out, t);
-  print_params<TartakovskyPanchenko>("forces.pair_force[law=tartakovsky_panchenko]", out, t);
-  print_params<PaperPotential>("forces.pair_force[law=paper_potential]", out, t);
-  print_params<LiuMeakinHuang>("forces.pair_force[law=liu_meakin_huang]", out, t);
-  print_params<Gravity>("forces.gravity", out, t);
-  print_params<MonaghanKajtarWall>("forces.wall_repulsion", out, t);
+  // The force models of the list (core/forces/force_models.hpp), each its tables.
+  ForceModels::for_each([&]<class E>() {
+    using M = typename E::Model;
+    auto table = [&]<class T>(const std::string& section) {
+      print_params<T>(section.c_str(), out, t);
+    };
+    if constexpr (requires { M::for_each_table(table); })
+      M::for_each_table(table);
+    else
+      table.template operator()<M>("forces." + std::string(M::kKey));
+  });
   print_params<SubstrateSpec>("substrate", out, t);
   print_params<TimeSpec>("time", out, t);
   print_params<DropletProbeSpec>("probes.droplet", out, t);

@@ -4,7 +4,6 @@ namespace dca::core {
 template void density_loop<2, double>(const CellList<2>&, const PackedParticles<2, double>&,
                                       const PairLoopSetup&, std::vector<double>&);
 template void force_loop<2, double>(const CellList<2>&, const PackedParticles<2, double>&,
-                                    const PairLoopSetup&, const PairLaw&, const BulkViscosity&,
-                                    const WallForce&, const InterfacialForce&,
+                                    const PairLoopSetup&, const PreparedForces&,
                                     std::vector<Vec<2>>&);
 }  // namespace dca::core

@@ -4,6 +4,6 @@ namespace dca::core {
 template void density_loop<2, float>(const CellList<2>&, const PackedParticles<2, float>&,
                                      const PairLoopSetup&, std::vector<double>&);
 template void force_loop<2, float>(const CellList<2>&, const PackedParticles<2, float>&,
-                                   const PairLoopSetup&, const PairLaw&, const BulkViscosity&,
-                                   const WallForce&, const InterfacialForce&, std::vector<Vec<2>>&);
+                                   const PairLoopSetup&, const PreparedForces&,
+                                   std::vector<Vec<2>>&);
 }  // namespace dca::core

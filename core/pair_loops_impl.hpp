@@ -3,17 +3,23 @@
 //
 // The inner loop runs over one contiguous neighbour range and is written for the
 // vectoriser: every force is a select (cond ? value : 0), never a branch, and the
-// exps are inlined (fast_exp.hpp). A switched-off force is a compile-time
-// `enabled = false` and leaves no code in the loop.
+// exps are inlined (fast_exp.hpp). The force loop is a fold over the enabled
+// forms of the scene's force models (core/forces/force_model.hpp), compiled for
+// each combination: a switched-off model is the form Off and leaves no code in
+// the loop, and there is no branch or virtual call per pair.
 #pragma once
 
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
+#include "core/errors.hpp"
 #include "core/fast_exp.hpp"
-#include "core/forces/pressure_gradient.hpp"
 #include "core/pair_loops.hpp"
 
 namespace dca::core {
@@ -67,29 +73,136 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
   }
 }
 
-// The cells `list`; kSolids = false compiles out the terms that act only
-// against solids (wall repulsion, interfacial force, mirrored pressure), for
-// cells with no solid within the search radius.
-template <int Dim, class Real, PressureMode PM, bool kSolids, class Law, class Visc, class Wall,
-          class Iv>
+// Whether form G contributes in cells of class kSolids.
+template <bool kSolids, class G>
+constexpr bool form_on() {
+  if constexpr (!G::enabled)
+    return false;
+  else
+    return kSolids || !solid_only<G>();
+}
+
+// A form with its per-particle value (begin(i), or NoLocal).
+template <class G, class L>
+struct Bound {
+  const G& f;
+  L l;
+};
+template <bool kSolids, class G, class I>
+DCA_INLINE auto bind_form(const G& g, const I& i) {
+  if constexpr (form_on<kSolids, G>() && requires { g.begin(i); })
+    return Bound<G, decltype(g.begin(i))>{g, g.begin(i)};
+  else
+    return Bound<G, NoLocal>{g, NoLocal{}};
+}
+
+template <bool kSolids, class G, class I>
+using BoundOf = decltype(bind_form<kSolids>(std::declval<const G&>(), std::declval<const I&>()));
+
+// Whether an enabled form has a v_ij term or per-pair sums (checked only for
+// forms on in this cell class: the terms are templates of the per-particle value).
+template <bool kSolids, class G, class I, class P>
+constexpr bool has_dv_term() {
+  if constexpr (!form_on<kSolids, G>())
+    return false;
+  else
+    return requires(const BoundOf<kSolids, G, I>& b, const P& p) {
+      b.f.dv_term(p, b.l);
+    };
+}
+template <bool kSolids, class G, class I, class P>
+constexpr bool accumulates() {
+  if constexpr (!form_on<kSolids, G>())
+    return false;
+  else
+    return requires(const BoundOf<kSolids, G, I>& b, const P& p) {
+      b.f.accumulate(p, b.l);
+    };
+}
+
+template <std::size_t N>
+constexpr std::size_t first_true(const std::array<bool, N>& a) {
+  for (std::size_t k = 0; k < N; ++k)
+    if (a[k]) return k;
+  return N;
+}
+
+// The fold's steps for one bound form, inlined into the vectorised loop (a call
+// left in it would stop the vectoriser, and the inliner's budget runs out in
+// a unit of a few hundred instantiations).
+template <bool kSolids, class B, class P, class R>
+DCA_INLINE void add_kernel_terms(const B& b, const P& p, R& sp, R& fv) {
+  using G = std::decay_t<decltype(b.f)>;
+  if constexpr (form_on<kSolids, G>()) {
+    if constexpr (requires { b.f.kernel_term(p, b.l); }) sp += b.f.kernel_term(p, b.l);
+    if constexpr (requires { b.f.dv_term(p, b.l); }) fv += b.f.dv_term(p, b.l);
+  }
+}
+template <bool kSolids, class B, class P, class R>
+DCA_INLINE void add_dx_term(const B& b, const P& p, R& fx) {
+  using G = std::decay_t<decltype(b.f)>;
+  if constexpr (form_on<kSolids, G>()) {
+    if constexpr (requires { b.f.dx_term(p, b.l); }) fx += b.f.dx_term(p, b.l);
+  }
+}
+template <bool kSolids, class B, class I, class A, class V>
+DCA_INLINE void finish_form(const B& b, const I& it, const A& total, V& acc) {
+  using G = std::decay_t<decltype(b.f)>;
+  if constexpr (form_on<kSolids, G>()) {
+    if constexpr (requires { b.f.finish(it, b.l, total, acc); }) b.f.finish(it, b.l, total, acc);
+  }
+}
+template <bool kSolids, class T, class P, class R, std::size_t... K>
+DCA_INLINE void kernel_terms(const T& bound, const P& p, R& sp, R& fv, std::index_sequence<K...>) {
+  (add_kernel_terms<kSolids>(std::get<K>(bound), p, sp, fv), ...);
+}
+template <bool kSolids, class T, class P, class R, std::size_t... K>
+DCA_INLINE void dx_terms(const T& bound, const P& p, R& fx, std::index_sequence<K...>) {
+  (add_dx_term<kSolids>(std::get<K>(bound), p, fx), ...);
+}
+template <bool kSolids, class T, class I, class A, class V, std::size_t... K>
+DCA_INLINE void finish_forms(const T& bound, const I& it, const A& total, V& acc,
+                             std::index_sequence<K...>) {
+  (finish_form<kSolids>(std::get<K>(bound), it, total, acc), ...);
+}
+
+// den = the form's denominator, for the form that shares one with 1/r.
+template <bool kSolids, class G, class R>
+DCA_INLINE void set_denominator(R& den, R r2, R h, R rhobar) {
+  if constexpr (form_on<kSolids, G>() && shared_denominator<G>())
+    den = G::denominator(r2, h, rhobar);
+}
+
+// The cells `list`; kSolids = false compiles out the forms that act only
+// against solids (wall repulsion, interfacial force) and the mirrored pressure,
+// for cells with no solid within their reach. The order of every sum below is
+// the order of the results' bits: the kernel coefficient s (pressure, then
+// artificial viscosity), fx = -m_j s grad W + the x_ij terms in list order,
+// a += fx x_ij + fv v_ij, then each form's finish in list order.
+template <int Dim, class Real, bool kSolids, class... F>
 void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
-                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s, const Law& law,
-                 const Visc& visc, const Wall& wall, const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
+                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s,
+                 std::vector<Vec<Dim>>& acc_out, const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
-  constexpr bool kMorris = std::is_same_v<Visc, MorrisViscosity>;
-  constexpr bool kMonaghan = std::is_same_v<Visc, MonaghanViscosity>;
+  using P = PairTerms<Real, kSolids>;
+  using I = ParticleTerms<Real>;
+  // What the enabled forms need from the pair context, and whether any
+  // contributes to v_ij (else fv stays the literal 0 of a loop without).
+  constexpr bool kInvR = ((form_on<kSolids, F>() && needs_inv_r<F>()) || ...);
+  constexpr bool kDen = ((form_on<kSolids, F>() && shared_denominator<F>()) || ...);
+  constexpr bool kDv = (has_dv_term<kSolids, F, I, P>() || ...);
+  // One form at most fills the fixed accumulator slots (x0..x3, xm below): kAcc.
+  constexpr std::array<bool, sizeof...(F)> kAccumulates{accumulates<kSolids, F, I, P>()...};
+  constexpr std::size_t kAcc = first_true(kAccumulates);
+  static_assert(std::count(kAccumulates.begin(), kAccumulates.end(), true) <= 1,
+                "two forms accumulate: give the pair loop more slots");
+  constexpr int kDenForms = ((form_on<kSolids, F>() && shared_denominator<F>()) + ...);
+  static_assert(kDenForms <= 1, "one shared denominator per pair");
+
+  constexpr auto kForms = std::index_sequence_for<F...>{};
   const Real rk2 = Real(s.support * s.support), ih2 = Real(1.0 / (s.h * s.h));
   const Real gw_scale = Real(-2.0 * s.sigma / (s.h * s.h));  // grad W = gw_scale e^{..} dx
-  const Real h = Real(s.h), c = Real(s.c);
-  Real rf2 = 0, rw2 = 0, ri2 = 0, visc_solid_weight = 1;
-  bool iv_hard = true;
-  if constexpr (Law::enabled) rf2 = Real(law.range() * law.range());
-  if constexpr (Wall::enabled) rw2 = Real(wall.range() * wall.range());
-  if constexpr (Visc::enabled) visc_solid_weight = visc.acts_on_solids() ? Real(1) : Real(0);
-  if constexpr (Iv::enabled) ri2 = Real(iv.r2_max), iv_hard = iv.weight == InterfacialWeight::hard;
-  const Real a1 = Real(s.alpha.alpha1), da = Real(s.alpha.alpha2 - s.alpha.alpha1);
-  Real iv_coef = 0;
-  if constexpr (Iv::enabled) iv_coef = Real(iv.coef);
+  const Real h = Real(s.h);
   constexpr Real kBig = std::numeric_limits<Real>::max();
 
   const Real* X0 = q.x[0].data();
@@ -117,16 +230,17 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
       const Real xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
       const Real vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
       const Real mi = M[i], inv_mi = Real(1) / mi, rhoi = RHO[i], pri = PR[i], pwi = q.pw[i];
-      const Real iv_r2 = double(rhoi) < s.iv_rho_max ? ri2 : Real(-1);  // -1: not interfacial
-      Real a0 = 0, a1s = 0, a2s = 0;                                    // accelerations
-      Real sw = 0, sd0 = 0, sd1 = 0, sd2 = 0;  // first_layer: weights, weighted slip
-      Real rmin2 = kBig;                       // first_layer: nearest solid
+      const I it{mi, inv_mi, rhoi, pri, pwi};
+      const auto bound = std::tuple{bind_form<kSolids>(forms, it)...};
+      Real a0 = 0, a1s = 0, a2s = 0;        // accelerations
+      Real x0 = 0, x1 = 0, x2 = 0, x3 = 0;  // a form's sums (accumulate)
+      Real xm = kBig;                       // ... and its minimum
       for (int r = 0; r < nr; ++r) {
         // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
         // for wrap-around and gathers where it could load contiguously. The range
         // is rounded up to whole vectors; lanes past its end are masked (j < e).
         const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
-#pragma omp simd reduction(+ : a0, a1s, a2s, sw, sd0, sd1, sd2) reduction(min : rmin2)
+#pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
         for (long j = b; j < e_pad; ++j) {
           const Real dx0 = xi0 - X0[j], dx1 = xi1 - X1[j];
           const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
@@ -135,80 +249,55 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
           const Real sj = SOL[j], mj = M[j];
           const Real dv0 = vi0 - V0[j], dv1 = vi1 - V1[j];
           const Real dv2 = Dim > 2 ? vi2 - V2[j] : Real(0);
-          // Kernel terms: pressure (Eq. 9) and bulk viscosity.
           const Real gw = gw_scale * fast_exp(-r2 * ih2);
-          Real sp = 0;
-          if constexpr (PM == PressureMode::symmetric || (PM == PressureMode::mirror && !kSolids))
-            sp = PressureGradient::coefficient(pri, PR[j]);
-          if constexpr (PM == PressureMode::mirror && kSolids)
-            sp = sj != Real(0) ? pwi : PressureGradient::coefficient(pri, PR[j]);
-          // One division for the pair force's 1/r and Monaghan's denominator:
-          // divisions are the slowest vector instructions in this loop.
-          Real r = 0, inv_r = 0, inv_visc = 0;
+          // Shared quantities, computed once for the forms that need them: one
+          // division for the pair force's 1/r and the artificial viscosity's
+          // denominator (divisions are the slowest vector instructions here).
           const Real rhobar = Real(0.5) * (rhoi + RHO[j]);
-          if constexpr (Law::enabled) r = std::sqrt(r2);
-          if constexpr (Law::enabled && kMonaghan) {
-            const Real den = MonaghanViscosity::denominator(r2, h, rhobar);
+          Real r = 0, inv_r = 0, inv_den = 0;
+          if constexpr (kInvR) r = std::sqrt(r2);
+          Real den = 0;
+          (set_denominator<kSolids, F>(den, r2, h, rhobar), ...);
+          if constexpr (kInvR && kDen) {
             const Real inv = Real(1) / (r * den);
-            inv_r = inv * den, inv_visc = inv * r;
-          } else if constexpr (Law::enabled) {
+            inv_r = inv * den, inv_den = inv * r;
+          } else if constexpr (kInvR) {
             inv_r = Real(1) / r;
-          } else if constexpr (kMonaghan) {
-            inv_visc = Real(1) / MonaghanViscosity::denominator(r2, h, rhobar);
+          } else if constexpr (kDen) {
+            inv_den = Real(1) / den;
           }
-          Real fv = 0;  // coefficient of dv
-          if constexpr (Visc::enabled) {
-            const Real on = Real(1) - sj * (Real(1) - visc_solid_weight);
-            if constexpr (kMorris) fv = on * visc.coefficient(r2, h, gw, mj, rhoi, RHO[j]);
-            if constexpr (kMonaghan) {
-              const Real vx = dv0 * dx0 + dv1 * dx1 + dv2 * dx2;
-              sp += on * visc.pi_inv(vx, h, c, rhobar, inv_visc);
-            }
-          }
+          const P p{mi,    inv_mi, rhoi, pri,    pwi,   dx0, dx1, dx2,    r2, dv0,   dv1,    dv2,
+                    other, sj,     mj,   RHO[j], PR[j], gw,  h,   rhobar, r,  inv_r, inv_den};
+          // -0 + x is x exactly (and folds away), so the first term sets s.
+          Real sp = Real(-0.0), fv = kDv ? Real(-0.0) : Real(0);
+          kernel_terms<kSolids>(bound, p, sp, fv, kForms);
           const bool in_k = other & (r2 < rk2);      // & not &&: no branch in the loop
           Real fx = in_k ? -mj * sp * gw : Real(0);  // coefficient of dx
-          fv = in_k ? fv : Real(0);
-          if constexpr (Law::enabled) {
-            const Real f = (a1 + sj * da) * law.f_of(r, r2) * inv_r * inv_mi;
-            fx += (other & (r2 < rf2)) ? f : Real(0);
-          }
-          if constexpr (Wall::enabled && kSolids) {
-            const Real f = wall.coefficient(r2, mi, mj);
-            fx += (other & (sj != Real(0)) & (r2 < rw2)) ? f : Real(0);
-          }
+          fv = in_k ? fv : Real(0);                  // coefficient of dv
+          dx_terms<kSolids>(bound, p, fx, kForms);
           a0 += fx * dx0 + fv * dv0;
           a1s += fx * dx1 + fv * dv1;
           a2s += fx * dx2 + fv * dv2;
-          if constexpr (Iv::enabled && kSolids) {
-            // Tangential slip against a solid neighbour (Eq. 17).
-            const bool on = other & (sj != Real(0)) & (r2 <= iv_r2);
-            const Real n = (dv0 * dx0 + dv1 * dx1 + dv2 * dx2) / r2;
-            const Real t0 = dv0 - n * dx0, t1 = dv1 - n * dx1, t2 = dv2 - n * dx2;
-            const Real w = iv_hard ? iv_coef * inv_mi : iv.pair_weight(std::sqrt(r2));
-            sw += on ? w : Real(0);
-            sd0 += on ? w * t0 : Real(0);
-            sd1 += on ? w * t1 : Real(0);
-            sd2 += on ? w * t2 : Real(0);
-            rmin2 = std::min(rmin2, on ? r2 : kBig);
+          // Straight into the reduction variables (no capture of them).
+          if constexpr (kAcc < sizeof...(F)) {
+            const auto& b = std::get<kAcc>(bound);
+            const auto c = b.f.accumulate(p, b.l);
+            using C = decltype(c);
+            static_assert(C::kSums <= 4 && C::kMins <= 1, "give the pair loop more slots");
+            if constexpr (C::kSums > 0) x0 += c.sum[0];
+            if constexpr (C::kSums > 1) x1 += c.sum[1];
+            if constexpr (C::kSums > 2) x2 += c.sum[2];
+            if constexpr (C::kSums > 3) x3 += c.sum[3];
+            if constexpr (C::kMins > 0) xm = std::min(xm, c.min[0]);
           }
         }
       }
       Vec<Dim> acc;
-      acc[0] = s.gravity[0] + double(a0);
-      acc[1] = s.gravity[1] + double(a1s);
-      if constexpr (Dim > 2) acc[2] = s.gravity[2] + double(a2s);
-      if constexpr (Iv::enabled && kSolids) {
-        // hard: each pair's drag summed (w = coef / m_i). first_layer: the
-        // weighted mean slip, scaled by the layer factor of the nearest solid.
-        double k = 1.0;
-        if (!iv_hard)
-          k = sw > Real(0)
-                  ? iv.coef / double(mi) * iv.layer_factor(std::sqrt(double(rmin2))) / double(sw)
-                  : 0.0;
-        acc[0] -= k * double(sd0);
-        acc[1] -= k * double(sd1);
-        if constexpr (Dim > 2) acc[2] -= k * double(sd2);
-      }
+      acc[0] = double(a0);
+      acc[1] = double(a1s);
+      if constexpr (Dim > 2) acc[2] = double(a2s);
+      const Accum<Real, 4, 1> total{{x0, x1, x2, x3}, {xm}};
+      finish_forms<kSolids>(bound, it, total, acc, kForms);
       acc_out[i] = acc;
     }
   }
@@ -232,42 +321,39 @@ void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q
   }
 }
 
-template <int Dim, class Real, PressureMode PM, class Law, class Visc, class Wall, class Iv>
-void force_loop_impl(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                     const PairLoopSetup& s, const Law& law, const Visc& visc, const Wall& wall,
-                     const Iv& iv, std::vector<Vec<Dim>>& acc_out) {
+template <int Dim, class Real, class... F>
+void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                      const PairLoopSetup& s, std::vector<Vec<Dim>>& acc_out, const F&... forms) {
   // Reused across calls, so the step loop does not allocate.
   thread_local std::vector<long> far, near;
-  // Reach of the terms that act only against solids: the wall repulsion, the
-  // interfacial force, and in mirror mode the pressure (the kernel support).
+  // Reach of the terms that act only against solids.
   double reach = 0;
-  if constexpr (Wall::enabled) reach = std::max(reach, wall.range());
-  if constexpr (Iv::enabled) reach = std::max(reach, iv.range());
-  if constexpr (PM == PressureMode::mirror) reach = std::max(reach, s.support);
+  ((reach = std::max(reach, form_solid_reach(forms))), ...);
   split_cells(cells, q, reach, far, near);
-  force_cells<Dim, Real, PM, false>(far, cells, q, s, law, visc, wall, iv, acc_out);
-  force_cells<Dim, Real, PM, true>(near, cells, q, s, law, visc, wall, iv, acc_out);
+  force_cells<Dim, Real, false>(far, cells, q, s, acc_out, forms...);
+  force_cells<Dim, Real, true>(near, cells, q, s, acc_out, forms...);
+}
+
+// Visits model I's forms, then the next model's, down the list; the loop is
+// compiled for each admissible combination (core/forces/force_model.hpp).
+template <std::size_t I, class Fn, class... Done>
+void dispatch_forms(const PreparedForces& forces, Fn&& fn, const Done&... done) {
+  if constexpr (I == std::tuple_size_v<PreparedForces>) {
+    if constexpr (admissible<Done...>())
+      fn(done...);
+    else
+      throw SceneError("/forces", "two models of one exclusive group (e.g. two bulk viscosities)");
+  } else {
+    visit_forms(std::get<I>(forces),
+                [&](const auto& form) { dispatch_forms<I + 1>(forces, fn, done..., form); });
+  }
 }
 
 template <int Dim, class Real>
 void force_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                const PairLoopSetup& s, const PairLaw& law, const BulkViscosity& visc,
-                const WallForce& wall, const InterfacialForce& iv, std::vector<Vec<Dim>>& a) {
-  std::visit(
-      [&](const auto& l, const auto& vi, const auto& w, const auto& ivf) {
-        switch (s.pressure) {
-          case PressureMode::off:
-            force_loop_impl<Dim, Real, PressureMode::off>(cells, q, s, l, vi, w, ivf, a);
-            break;
-          case PressureMode::symmetric:
-            force_loop_impl<Dim, Real, PressureMode::symmetric>(cells, q, s, l, vi, w, ivf, a);
-            break;
-          case PressureMode::mirror:
-            force_loop_impl<Dim, Real, PressureMode::mirror>(cells, q, s, l, vi, w, ivf, a);
-            break;
-        }
-      },
-      law, visc, wall, iv);
+                const PairLoopSetup& s, const PreparedForces& forces, std::vector<Vec<Dim>>& a) {
+  dispatch_forms<0>(
+      forces, [&](const auto&... forms) { force_loop_forms<Dim, Real>(cells, q, s, a, forms...); });
 }
 
 }  // namespace dca::core

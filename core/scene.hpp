@@ -8,12 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/forces/artificial_viscosity.hpp"
-#include "core/forces/gravity.hpp"
-#include "core/forces/interfacial_viscosity.hpp"
-#include "core/forces/laminar_viscosity_morris.hpp"
-#include "core/forces/pair_force.hpp"
-#include "core/forces/wall_repulsion.hpp"
+#include "core/forces/force_models.hpp"
 #include "core/options.hpp"
 #include "core/params.hpp"
 #include "core/probes/sessile_probe.hpp"
@@ -117,46 +112,6 @@ struct StabilitySpec {
        &StabilitySpec::max_mach},
   }};
 };
-struct PairForceSpec {
-  PairLaw law;  // holds the law's own declared parameters
-  PairStrengths strengths;
-};
-struct PairStrengthParams {  // alpha1/alpha2 declared once for every law
-  double alpha1, alpha2;
-  static constexpr std::array<ParamSpec<PairStrengthParams>, 2> kParams{{
-      {"alpha1", "J", 5.42e-4, 0.0, 1.0, false, false, "liquid-liquid strength",
-       &PairStrengthParams::alpha1},
-      {"alpha2", "J", 5.69e-4, 0.0, 1.0, false, false, "liquid-solid strength",
-       &PairStrengthParams::alpha2},
-  }};
-};
-
-// How the pressure term treats a liquid-solid pair. symmetric (default): Eq. 9
-// with the solid particle's own summation pressure, floored at zero so that a
-// wall's density deficit never sucks liquid in; the pair term is then the same
-// antisymmetric form as between liquids and the drop comes to rest. mirror: the
-// liquid's own pressure, floored at zero, stands in for the wall's,
-// 2 max(P_i,0)/rho_i^2; measured to keep particles near the wall agitated
-// (v_rms ~0.1 m/s on the quick sessile drop, against ~1e-4 m/s symmetric).
-enum class WallPressure { symmetric, mirror };
-inline constexpr EnumOption<WallPressure, 2> kWallPressureOption{
-    "forces.pressure.wall",
-    "mode",
-    "the pressure term of a liquid-solid pair",
-    {{{"symmetric", WallPressure::symmetric, "Eq. 9 with the solid's own pressure, floored at 0"},
-      {"mirror", WallPressure::mirror, "the liquid's own pressure for the wall's, 2 max(P_i,0)/rho_i^2"}}}};
-
-struct Forces {
-  bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests
-  WallPressure wall_pressure = WallPressure::symmetric;
-  std::optional<MonaghanViscosity> artificial_viscosity;
-  std::optional<MorrisViscosity> laminar_viscosity;  // at most one bulk viscosity
-  std::optional<InterfacialViscosity> interfacial_viscosity;
-  std::optional<PairForceSpec> pair_force;
-  std::optional<Gravity> gravity;
-  std::optional<MonaghanKajtarWall> wall_repulsion;
-};
-
 // An axis-aligned block of particles on a square lattice of spacing L0;
 // cell centres at origin + (k + 1/2) L0.
 struct Block {

@@ -2,9 +2,11 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <string>
 
 #include "core/errors.hpp"
 
@@ -39,62 +41,15 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
   eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi,
                  scene.material.p_floor};
-  if (scene.forces.artificial_viscosity && scene.forces.laminar_viscosity)
-    throw SceneError("/forces", "one bulk viscosity: artificial_viscosity or laminar_viscosity");
-  if (scene.forces.artificial_viscosity) visc_ = *scene.forces.artificial_viscosity;
-  if (scene.forces.laminar_viscosity) {
-    MorrisViscosity mv = *scene.forces.laminar_viscosity;
-    mv.prepare(scene.material.eta);
-    visc_ = mv;
-  }
-  // eta* = 0 is the force switched off: not compiled into the loop at all.
-  if (scene.forces.interfacial_viscosity && scene.forces.interfacial_viscosity->eta_star > 0) {
-    InterfacialViscosity iv = *scene.forces.interfacial_viscosity;
-    iv.prepare(scene.resolution.L0);
-    interfacial_ = iv;
-  }
-  if (scene.forces.wall_repulsion) {
-    MonaghanKajtarWall w = *scene.forces.wall_repulsion;
-    w.prepare(scene.material.sound_speed, scene.resolution.L0);
-    wall_ = w;
-  }
-  if (scene.forces.pair_force) {
-    law_ = scene.forces.pair_force->law;
-    alpha_ = scene.forces.pair_force->strengths;
-    std::visit(
-        [&](auto& l) {
-          if constexpr (!std::is_same_v<std::decay_t<decltype(l)>, NoPairForce>) {
-            l.dim = Dim;
-            l.prepare(h_, scene.resolution.L0);
-          }
-        },
-        law_);
-  }
-  if (scene.forces.gravity) {
-    const auto& g = *scene.forces.gravity;
-    const double gv[3] = {g.gx, g.gy, g.gz};
-    for (int d = 0; d < Dim; ++d) gravity_[d] = gv[d];
-  }
-  search_radius_ =
-      std::max(kernel_.support(), std::visit([](const auto& l) { return l.range(); }, law_));
-  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
-    search_radius_ = std::max(search_radius_, iv->range());
+  if (const auto [first, second] = exclusive_clash(scene.forces); !first.empty())
+    throw SceneError("/forces",
+                     "one bulk viscosity: " + std::string(first) + " or " + std::string(second));
   setup_.h = h_;
   setup_.support = kernel_.support();
   setup_.sigma = kernel_.sigma();
-  setup_.c = eos_.c;
-  for (int d = 0; d < Dim; ++d) setup_.gravity[d] = gravity_[d];
-  setup_.alpha = alpha_;
-  setup_.iv_rho_max = kInf;
-  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_))
-    if (iv->contact_line_density > 0)
-      setup_.iv_rho_max = iv->contact_line_density * scene.material.rho0;
   setup_.threads = threads();
+  prepare_forces();
   build_particles();
-  setup_.pressure = !scene.forces.pressure ? PressureMode::off
-                    : (solids_.empty() || scene.forces.wall_pressure == WallPressure::symmetric)
-                        ? PressureMode::symmetric
-                        : PressureMode::mirror;
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
 
@@ -146,6 +101,32 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   }
 }
 
+// Each model's runtime state from its spec (force_models.hpp), and the
+// neighbour search radius: the longest range of the kernel and the forms.
+template <int Dim>
+void Simulation<Dim>::prepare_forces() {
+  const Scene& scene = scene_;
+  ForceContext& ctx = force_context_;
+  ctx.dim = Dim;
+  ctx.h = h_;
+  ctx.L0 = scene.resolution.L0;
+  ctx.support = kernel_.support();
+  ctx.c = eos_.c;
+  ctx.rho0 = scene.material.rho0;
+  ctx.eta = scene.material.eta;
+  ctx.m0 = scene.material.rho0 * std::pow(scene.resolution.L0, Dim);
+  ctx.solids = std::any_of(scene.blocks.begin(), scene.blocks.end(),
+                           [](const Block& b) { return b.phase == Phase::solid; });
+  forces_ = dca::core::prepare_forces(scene.forces, ctx);
+  if (const auto& pf = std::get<std::optional<PairForce::Prepared>>(forces_)) {
+    law_ = pf->law;
+    alpha_ = pf->strengths;
+  }
+  search_radius_ = kernel_.support();
+  for_each_form(forces_,
+                [&](const auto& f) { search_radius_ = std::max(search_radius_, form_range(f)); });
+}
+
 template <int Dim>
 int Simulation<Dim>::threads() const {
   return scene_.threads ? static_cast<int>(scene_.threads) : omp_get_max_threads();
@@ -176,7 +157,7 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   q.pack_pressure(p_);
   times_.density += seconds_since(t0);
   t0 = Clock::now();
-  force_loop(cells_, q, setup_, law_, visc_, wall_, interfacial_, p_.a);
+  force_loop(cells_, q, setup_, forces_, p_.a);
   times_.forces += seconds_since(t0);
 }
 
@@ -276,23 +257,10 @@ TimeStepLimits Simulation<Dim>::dt_limits() const {
   TimeStepLimits lim;
   lim.sound = ts.cfl_sound * h_ / (eos_.c + v_max_);
   lim.force = a_max_ > 0 ? ts.cfl_force * std::sqrt(h_ / a_max_) : kInf;
-  const double nu = std::visit(
-      [&](const auto& v) {
-        using Vt = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<Vt, MonaghanViscosity>) return v.nu_effective(h_, eos_.c);
-        if constexpr (std::is_same_v<Vt, MorrisViscosity>)
-          return v.nu_effective(scene_.material.rho0);
-        return 0.0;
-      },
-      visc_);
-  lim.viscous = nu > 0 ? ts.cfl_viscous * h_ * h_ / nu : kInf;
-  // The interfacial force is a drag of rate k on the first layer; the explicit
-  // kick is stable for dt k < 2, and dt <= 2 cfl_viscous / k keeps it accurate.
-  if (const auto* iv = std::get_if<InterfacialViscosity>(&interfacial_)) {
-    const double m0 = scene_.material.rho0 * std::pow(scene_.resolution.L0, Dim);
-    const double k = iv->damping_rate(m0);
-    if (k > 0) lim.viscous = std::min(lim.viscous, 2.0 * ts.cfl_viscous / k);
-  }
+  lim.viscous = kInf;
+  for_each_form(forces_, [&](const auto& f) {
+    lim.viscous = std::min(lim.viscous, form_viscous_dt(f, force_context_, ts.cfl_viscous));
+  });
   return lim;
 }
 

@@ -6,12 +6,8 @@
 #include <variant>
 
 #include "core/cell_list.hpp"
-#include "core/forces/artificial_viscosity.hpp"
-#include "core/forces/interfacial_viscosity.hpp"
-#include "core/forces/laminar_viscosity_morris.hpp"
-#include "core/forces/pair_force.hpp"
+#include "core/forces/force_models.hpp"
 #include "core/forces/tait_eos.hpp"
-#include "core/forces/wall_repulsion.hpp"
 #include "core/kernels.hpp"
 #include "core/packed_particles.hpp"
 #include "core/pair_loops.hpp"
@@ -84,10 +80,8 @@ class Simulation {
   void write_vtk(const std::string& path) const;
 
  private:
-  using Visc = BulkViscosity;
-  using Wall = WallForce;
-  using Interfacial = InterfacialForce;
   void build_particles();
+  void prepare_forces();
   void compute_pressure();
   void advance_density(double dt);
   template <class Real>
@@ -110,12 +104,10 @@ class Simulation {
   CellList<Dim> cells_;
   GaussianKernel<Dim> kernel_;
   TaitEos eos_;
-  PairLaw law_;
+  ForceContext force_context_;
+  PreparedForces forces_;  // the scene's force models, prepared (force_models.hpp)
+  PreparedPairLaw law_;    // the pair force's law and strengths, for the virial
   PairStrengths alpha_;
-  Visc visc_;
-  Wall wall_;
-  Interfacial interfacial_;
-  V gravity_ = V::Zero();
   PairLoopSetup setup_;
   PackedParticles<Dim, double> packed_d_;
   PackedParticles<Dim, float> packed_f_;

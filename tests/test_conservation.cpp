@@ -16,7 +16,7 @@
 #include "core/simulation.hpp"
 
 using dca::core::Block;
-using dca::core::PairForceSpec;
+using dca::core::PairForce;
 using dca::core::PairLaw;
 using dca::core::Scene;
 using dca::core::Simulation;
@@ -26,7 +26,7 @@ namespace {
 Scene block_scene(int nx, int ny) {
   Scene s;
   s.name = "test_block";
-  s.forces.pressure = true;
+  s.forces.pressure = dca::core::Pressure{};
   Block b;
   b.cells = {nx, ny, 1};
   s.blocks.push_back(b);
@@ -83,10 +83,11 @@ TEST_CASE("Forces: pressure, viscosity and each pair law conserve momentum to ro
     // velocities of up to 0.2 m/s, so that every pair term is non-zero and the
     // viscosity acts on approaching pairs.
     Scene s = block_scene(24, 24);
-    s.forces.pressure = c.pressure;
+    s.forces.pressure =
+        c.pressure ? std::optional<dca::core::Pressure>(dca::core::Pressure{}) : std::nullopt;
     if (c.viscosity)
-      s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
-    if (c.law.index() != 0) s.forces.pair_force = PairForceSpec{c.law, {5.42e-4, 5.69e-4}};
+      s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::ArtificialViscosity>();
+    if (c.law.index() != 0) s.forces.pair_force = PairForce{c.law, {5.42e-4, 5.69e-4}};
     Simulation<2> sim(s);
     auto& p = sim.particles();
     std::mt19937 rng(42);

@@ -19,7 +19,7 @@ namespace {
 Scene lattice_scene(int n) {
   Scene s;
   s.name = "test_lattice";
-  s.forces.pressure = true;
+  s.forces.pressure = dca::core::Pressure{};
   dca::core::Block b;
   b.cells = {n, n, 1};
   s.blocks.push_back(b);
@@ -72,7 +72,7 @@ TEST_CASE("Simulation: CFL sound and viscous limits of a lattice at rest", "[cfl
   // and the Monaghan viscosity (alpha = 1) has nu = alpha h c / 8, so
   // dt_viscous = 0.125 h^2 / nu = h / (alpha c) = 2.5e-5 s. Closed forms: 1e-14.
   Scene s = lattice_scene(12);
-  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
+  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::ArtificialViscosity>();
   Simulation<2> sim(s);
   const double h = s.resolution.h(), c = s.material.sound_speed;
   const auto lim = sim.dt_limits();
@@ -88,7 +88,7 @@ TEST_CASE("Simulation: CFL sound and viscous limits of a lattice at rest", "[cfl
 
 TEST_CASE("Simulation: CFL limits after a step follow the current v_max and a_max", "[cfl]") {
   Scene s = lattice_scene(20);
-  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
+  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::ArtificialViscosity>();
   Simulation<2> sim(s);
   REQUIRE(sim.step());
   REQUIRE(sim.step());
@@ -126,8 +126,8 @@ TEST_CASE("Simulation: the first adaptive step respects the force limit", "[cfl]
   // the sound limit 6.25e-6 s; the first step must not exceed it (1e-12 relative
   // for the rounding of the comparison).
   Scene s = lattice_scene(30);
-  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::MonaghanViscosity>();
-  s.forces.pair_force = dca::core::PairForceSpec{
+  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::ArtificialViscosity>();
+  s.forces.pair_force = dca::core::PairForce{
       dca::core::with_defaults<dca::core::TartakovskyPanchenko>(), {5.42e-4, 5.69e-4}};
   Simulation<2> sim(s);
   const double amax0 = max_norm(sim.particles().a);

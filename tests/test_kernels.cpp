@@ -263,7 +263,7 @@ TEST_CASE("Simulation: interior summation density on a lattice equals the lattic
   // A 31 x 31 block: the centre particle is 15 L0 from the edge, beyond the
   // 9 L0 cut-off, so its summation density is the infinite-lattice sum.
   dca::core::Scene s;
-  s.forces.pressure = true;
+  s.forces.pressure = dca::core::Pressure{};
   dca::core::Block b;
   b.cells = {31, 31, 1};
   s.blocks.push_back(b);

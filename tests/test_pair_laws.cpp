@@ -23,10 +23,8 @@ double quad(F&& f, std::vector<double> breaks) {
 }
 
 template <class Law>
-Law prepared(Law l) {
-  l.dim = 2;
-  l.prepare(kH, kL0);
-  return l;
+typename Law::Prepared prepared(const Law& l) {
+  return l.prepare(kH, kL0, 2);
 }
 
 // Mean-field integrals at n = 1/L0^2 (pair_force.hpp): P = (n^2/4) int 2 pi r^2 f dr,
@@ -182,7 +180,7 @@ TEST_CASE("PairStrengths: alpha by phase pair", "[pair_law]") {
 }
 
 TEST_CASE("NoPairForce: contributes nothing to the mean-field integrals", "[pair_law]") {
-  const PairLaw none = NoPairForce{};
+  const PreparedPairLaw none = NoPairForce{};
   CHECK(mean_field_virial_per_alpha(none, kL0) == 0.0);
   CHECK(mean_field_gamma_per_alpha(none, kL0) == 0.0);
 }

@@ -1,14 +1,19 @@
 // The vectorised pair loops (core/pair_loops_impl.hpp) against a plain scalar
-// brute-force sum over all pairs written from the equations (pressure Eq. 9,
-// Monaghan Eqs. 10-12, Morris viscosity, pair force, wall repulsion, interfacial
-// force Eqs. 16-19), with std::exp, on disordered states of real scenes. Also
-// the inlined exp against std::exp, and each speed lever against the default.
+// brute-force sum over all pairs written from the equations of every force in
+// core/forces/force_models.hpp (pressure Eq. 9, artificial viscosity Eqs. 10-12,
+// laminar viscosity, pair force, wall repulsion, gravity, interfacial force
+// Eqs. 16-19), with std::exp, on disordered states of real scenes; the scenes
+// together turn on every force of the list. Also the inlined exp against
+// std::exp, and each speed lever against the default.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/fast_exp.hpp"
@@ -23,78 +28,187 @@ Scene scene_from(const std::string& file, std::vector<std::string> sets = {}) {
   return load_scene(std::string(DCA_SOURCE_DIR) + "/scenes/" + file, sets);
 }
 
-// Brute-force accelerations of the current state, straight from the equations.
+// What each force's brute-force sum reads: the run's (mass-scaled) scene and
+// particles, the kernel with std::exp, and the models' prepared values.
+struct RefContext {
+  const Scene& s;
+  const Particles<2>& p;
+  ForceContext ctx;
+  double h, rc, sigma;
+  double gw(double r2) const { return -2.0 / (h * h) * sigma * std::exp(-r2 / (h * h)); }
+};
+
+// One pair (i, j), r > 0.
+struct RefPair {
+  std::size_t i, j;
+  Vec<2> dx, dv;
+  double r2;
+  bool solid;  // j is a solid particle
+};
+
+// The brute-force sum of one force model, written from its equations: every
+// model of ForceModels needs one (a new force fails to compile here until it
+// has one). begin(i) starts particle i, pair() adds (i, j), finish() ends i.
+template <class M>
+struct Reference {
+  static_assert(sizeof(M) == 0,
+                "add the brute-force sum of this force (tests/test_pair_loops.cpp)");
+};
+
+template <>
+struct Reference<Pressure> {  // Eq. 9, solids symmetric or mirrored
+  std::optional<Pressure> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!m || q.r2 >= c.rc * c.rc) return;
+    const auto& p = c.p;
+    double sp = p.p[q.i] / (p.rho[q.i] * p.rho[q.i]) + p.p[q.j] / (p.rho[q.j] * p.rho[q.j]);
+    if (m->wall == WallPressure::mirror && q.solid)
+      sp = 2.0 * std::max(p.p[q.i], 0.0) / (p.rho[q.i] * p.rho[q.i]);
+    a -= p.m[q.j] * sp * c.gw(q.r2) * q.dx;
+  }
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<ArtificialViscosity> {  // Eqs. 10-12
+  std::optional<ArtificialViscosity> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!m || q.r2 >= c.rc * c.rc || (q.solid && m->solid_pairs == 0)) return;
+    const double vx = q.dv.dot(q.dx), h = c.h;
+    if (vx >= 0) return;
+    const double mu = h * vx / (q.r2 + 0.01 * h * h);
+    const double pi =
+        (-m->alpha * c.ctx.c * mu + m->beta * mu * mu) / (0.5 * (c.p.rho[q.i] + c.p.rho[q.j]));
+    a -= c.p.m[q.j] * pi * c.gw(q.r2) * q.dx;
+  }
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<LaminarViscosity> {  // Morris et al. (1997), Eq. 8
+  std::optional<LaminarViscosity> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!m || q.r2 >= c.rc * c.rc || (q.solid && m->solid_pairs == 0)) return;
+    const auto& p = c.p;
+    const double h = c.h;
+    a += p.m[q.j] * 2.0 * c.s.material.eta / (p.rho[q.i] * p.rho[q.j]) * c.gw(q.r2) * q.r2 /
+         (q.r2 + 0.01 * h * h) * q.dv;
+  }
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<PairForce> {  // alpha_ij F(r) / (m_i r) x_ij
+  std::optional<PairForce::Prepared> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!m) return;
+    const double rf = std::visit([](const auto& l) { return l.range(); }, m->law);
+    if (q.r2 >= rf * rf) return;
+    const double r = std::sqrt(q.r2);
+    const double f = std::visit([&](const auto& l) { return l.f(r); }, m->law);
+    a += m->strengths.of(Phase::liquid, c.p.phase[q.j]) * f / (c.p.m[q.i] * r) * q.dx;
+  }
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<WallRepulsion> {  // Monaghan & Kajtar (2009), Eq. 3.1
+  std::optional<WallRepulsion::Prepared> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!m || !q.solid || q.r2 >= m->range() * m->range()) return;
+    const double r = std::sqrt(q.r2), qw = r / m->hw;
+    const double w = (1 + 2.5 * qw + 2 * qw * qw) * std::pow(2 - qw, 5) / 32;
+    a += m->k_over_beta * w / q.r2 * 2 * c.p.m[q.j] / (c.p.m[q.i] + c.p.m[q.j]) * q.dx;
+  }
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<Gravity> {  // Eq. 20
+  std::optional<Gravity> m;
+  void begin(const RefContext&, std::size_t, Vec<2>& a) {
+    if (m) a += Vec<2>(m->gx, m->gy);
+  }
+  void pair(const RefContext&, const RefPair&, Vec<2>&) {}
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
+struct Reference<InterfacialViscosity> {  // Eqs. 16-19
+  std::optional<InterfacialViscosity::Prepared> m;
+  bool scope = false;
+  Vec<2> swdv = Vec<2>::Zero();
+  double sw = 0, rmin2 = INFINITY;
+  void begin(const RefContext& c, std::size_t i, Vec<2>&) {
+    sw = 0, swdv = Vec<2>::Zero(), rmin2 = INFINITY;
+    scope = m && c.p.rho[i] < m->rho_max;
+  }
+  void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
+    if (!scope || !q.solid || q.r2 > m->r2_max) return;
+    const Vec<2> dvt = q.dv - (q.dv.dot(q.dx) / q.r2) * q.dx;
+    if (m->weight == InterfacialWeight::hard) {
+      a -= m->coef / c.p.m[q.i] * dvt;
+    } else {
+      const double w = m->pair_weight(std::sqrt(q.r2));
+      sw += w, swdv += w * dvt, rmin2 = std::min(rmin2, q.r2);
+    }
+  }
+  void finish(const RefContext& c, std::size_t i, Vec<2>& a) {
+    if (sw > 0) a -= m->coef / c.p.m[i] * m->layer_factor(std::sqrt(rmin2)) / sw * swdv;
+  }
+};
+
+template <class M>
+Reference<M> make_reference(const RefContext& c, const std::optional<M>& spec) {
+  if constexpr (std::is_same_v<decltype(Reference<M>{}.m), std::optional<M>>) {
+    return {spec};
+  } else {
+    Reference<M> r;
+    if (spec && model_active(*spec)) r.m = spec->prepare(c.ctx);
+    return r;
+  }
+}
+
+// Brute-force accelerations of the current state, straight from the equations
+// of every force in the list.
 std::vector<Vec<2>> reference_accelerations(const Simulation<2>& sim) {
   const Scene& s = sim.scene();
   const auto& p = sim.particles();
-  const double h = s.resolution.h(), L0 = s.resolution.L0, c = s.material.sound_speed;
-  const double rc = s.kernel.cutoff_over_h * h, sigma = 1.0 / (M_PI * h * h);
-  auto gw = [&](double r2) { return -2.0 / (h * h) * sigma * std::exp(-r2 / (h * h)); };
-  PairLaw law = NoPairForce{};
-  PairStrengths alpha;
-  if (s.forces.pair_force) {
-    law = s.forces.pair_force->law;
-    alpha = s.forces.pair_force->strengths;
-    std::visit(
-        [&](auto& l) {
-          if constexpr (!std::is_same_v<std::decay_t<decltype(l)>, NoPairForce>) l.prepare(h, L0);
-        },
-        law);
-  }
-  const double rf = std::visit([](const auto& l) { return l.range(); }, law);
-  std::optional<MonaghanKajtarWall> wall = s.forces.wall_repulsion;
-  if (wall) wall->prepare(c, L0);
-  std::optional<InterfacialViscosity> iv = s.forces.interfacial_viscosity;
-  if (iv) iv->prepare(L0);
-  const bool mirror = s.forces.wall_pressure == WallPressure::mirror;
-  Vec<2> g = Vec<2>::Zero();
-  if (s.forces.gravity) g = {s.forces.gravity->gx, s.forces.gravity->gy};
+  const double h = s.resolution.h();
+  RefContext c{s, p, {}, h, s.kernel.cutoff_over_h * h, 1.0 / (M_PI * h * h)};
+  c.ctx.dim = 2;
+  c.ctx.h = h;
+  c.ctx.L0 = s.resolution.L0;
+  c.ctx.support = c.rc;
+  c.ctx.c = s.material.sound_speed;
+  c.ctx.rho0 = s.material.rho0;
+  c.ctx.eta = s.material.eta;
+  c.ctx.m0 = s.material.rho0 * s.resolution.L0 * s.resolution.L0;
+  for (const auto& b : s.blocks) c.ctx.solids |= b.phase == Phase::solid;
+  auto refs = [&]<class... E>(ModelList<E...>*) {
+    return std::tuple{make_reference(c, s.forces.*E::field)...};
+  }(static_cast<ForceModels*>(nullptr));
   std::vector<Vec<2>> out(p.size(), Vec<2>::Zero());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.phase[i] != Phase::liquid) continue;
-    Vec<2> a = g, swdv = Vec<2>::Zero();
-    double sw = 0, rmin2 = INFINITY;
-    const double pri = p.p[i] / (p.rho[i] * p.rho[i]);
+    Vec<2> a = Vec<2>::Zero();
+    std::apply([&](auto&... r) { (r.begin(c, i, a), ...); }, refs);
     for (std::size_t j = 0; j < p.size(); ++j) {
-      const Vec<2> dx = p.x[i] - p.x[j], dv = p.v[i] - p.v[j];
-      const double r2 = dx.squaredNorm();
-      if (r2 == 0.0) continue;
-      const bool solid = p.phase[j] == Phase::solid;
-      if (r2 < rc * rc) {
-        double sp = s.forces.pressure ? pri + p.p[j] / (p.rho[j] * p.rho[j]) : 0.0;
-        if (s.forces.pressure && mirror && solid)
-          sp = 2.0 * std::max(p.p[i], 0.0) / (p.rho[i] * p.rho[i]);
-        if (const auto& av = s.forces.artificial_viscosity;
-            av && (av->solid_pairs != 0 || !solid)) {
-          const double vx = dv.dot(dx);
-          if (vx < 0) {
-            const double mu = h * vx / (r2 + 0.01 * h * h);
-            sp += (-av->alpha * c * mu + av->beta * mu * mu) / (0.5 * (p.rho[i] + p.rho[j]));
-          }
-        }
-        if (const auto& lv = s.forces.laminar_viscosity; lv && (lv->solid_pairs != 0 || !solid))
-          a += p.m[j] * 2.0 * s.material.eta / (p.rho[i] * p.rho[j]) * gw(r2) * r2 /
-               (r2 + 0.01 * h * h) * dv;
-        a -= p.m[j] * sp * gw(r2) * dx;
-      }
-      if (r2 < rf * rf) {
-        const double r = std::sqrt(r2);
-        const double f = std::visit([&](const auto& l) { return l.f(r); }, law);
-        a += alpha.of(Phase::liquid, p.phase[j]) * f / (p.m[i] * r) * dx;
-      }
-      if (wall && solid && r2 < wall->range() * wall->range())
-        a += wall->coefficient(r2, p.m[i], p.m[j]) * dx;
-      if (iv && iv->eta_star > 0 && solid && r2 <= iv->r2_max) {
-        const Vec<2> dvt = dv - (dv.dot(dx) / r2) * dx;
-        if (iv->weight == InterfacialWeight::hard) {
-          a -= iv->coef / p.m[i] * dvt;
-        } else {
-          const double w = iv->pair_weight(std::sqrt(r2));
-          sw += w, swdv += w * dvt, rmin2 = std::min(rmin2, r2);
-        }
-      }
+      const RefPair q{i,
+                      j,
+                      p.x[i] - p.x[j],
+                      p.v[i] - p.v[j],
+                      (p.x[i] - p.x[j]).squaredNorm(),
+                      p.phase[j] == Phase::solid};
+      if (q.r2 == 0.0) continue;
+      std::apply([&](auto&... r) { (r.pair(c, q, a), ...); }, refs);
     }
-    if (sw > 0) a -= iv->coef / p.m[i] * iv->layer_factor(std::sqrt(rmin2)) / sw * swdv;
+    std::apply([&](auto&... r) { (r.finish(c, i, a), ...); }, refs);
     out[i] = a;
   }
   return out;
@@ -174,4 +288,18 @@ TEST_CASE(
   Scene s = scene_from("slip_couette_coarse.json",
                        {"forces.interfacial_viscosity.weight=hard", "forces.pressure.wall=mirror"});
   check_scene(s, 10);
+}
+
+TEST_CASE("PairLoops: the brute-force scenes turn on every force of the list", "[pair_loops]") {
+  const std::vector<Scene> scenes = {
+      scene_from("free_droplet.json"), scene_from("capillary_tube.json", {"eta_star=0.003"}),
+      scene_from("slip_couette_coarse.json",
+                 {"forces.interfacial_viscosity.weight=hard", "forces.pressure.wall=mirror"})};
+  std::set<std::string> on, all;
+  ForceModels::for_each([&]<class E>() {
+    all.insert(std::string(E::Model::kKey));
+    for (const auto& s : scenes)
+      if (s.forces.*E::field) on.insert(std::string(E::Model::kKey));
+  });
+  CHECK(on == all);
 }

@@ -1,5 +1,6 @@
 // Interfacial viscous force of Bao et al. (arXiv:1804.02770), Eqs. 16-19
-// (docs/model.md): for a liquid particle i and a solid particle j with r_ij <= L0,
+// (docs/model.md, "Forces in the code": interfacial_viscosity): for a liquid particle i and a solid
+// particle j with r_ij <= L0,
 //   F_ij = -S eta* dv_t / (L0 / 2),   dv_t = dv - (dv . x_ij) x_ij / r_ij^2,
 // dv = v_i - v_j, S = L0 the contact length per unit depth in 2D, and eta* the
 // apparent interfacial viscosity, from a slip length Ls by Eq. 18:
@@ -30,18 +31,19 @@
 // the solid changes no motion; it is the wall's drag, which probes may measure.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string_view>
+#include <tuple>
 
+#include "core/errors.hpp"
+#include "core/forces/force_model.hpp"
 #include "core/options.hpp"
 #include "core/params.hpp"
 
 namespace dca::core {
-
-struct NoInterfacialViscosity {
-  static constexpr bool enabled = false;
-};
 
 enum class InterfacialWeight { hard, first_layer };
 inline constexpr EnumOption<InterfacialWeight, 2> kInterfacialWeightOption{
@@ -53,7 +55,7 @@ inline constexpr EnumOption<InterfacialWeight, 2> kInterfacialWeightOption{
        "each first-layer liquid particle once, weighted by its nearest solid's distance"}}}};
 
 struct InterfacialViscosity {
-  static constexpr bool enabled = true;
+  static constexpr std::string_view kKey = "interfacial_viscosity";
   // Exactly one of eta_star and slip_length is given; the other follows from
   // Eq. 18 when the scene is read (both are recorded).
   double eta_star;
@@ -86,6 +88,8 @@ struct InterfacialViscosity {
        "scope: 0 = the whole wetted wall; > 0 = only liquid with rho / rho0 below this",
        &InterfacialViscosity::contact_line_density},
   }};
+  static constexpr std::tuple kOptions{
+      EnumField{&kInterfacialWeightOption, &InterfacialViscosity::weight}};
 
   // Eq. 18 both ways (a = area_over_L0).
   static double eta_star_from_slip(double eta, double L0, double Ls, double a = 1.0) {
@@ -96,38 +100,129 @@ struct InterfacialViscosity {
     return 0.5 * L0 * (eta / (a * eta_star) - 1.0);
   }
 
-  // Set by prepare(): the pair coefficient c = 2 a eta* (F = -c dv_t per pair or
-  // per first-layer particle) and the squared search radius.
-  double coef = 0, r2_max = 0, full = 0, zero = 0, inv_span = 0;
-  void prepare(double L0) {
-    coef = 2.0 * area_over_L0 * eta_star;
-    full = layer_full_over_L0 * L0;
-    zero = layer_zero_over_L0 * L0;
-    inv_span = 1.0 / (zero - full);
-    const double r =
-        weight == InterfacialWeight::hard ? radius_over_L0 * L0 * (1.0 + tolerance) : zero;
-    r2_max = r * r;
+  // After reading: which of eta_star and slip_length the scene gave (exactly
+  // one), and the layer bounds in order.
+  template <class Given>
+  void parsed(const std::string& path, const Given& given) {
+    const bool has_eta = given("eta_star"), has_ls = given("slip_length");
+    if (has_eta == has_ls)
+      throw SceneError(path, "give exactly one of eta_star (Pa s) and slip_length (m)");
+    slip_given = has_ls;
+    if (!(layer_zero_over_L0 > layer_full_over_L0))
+      throw SceneError(path + "/layer_zero_over_L0", "must exceed layer_full_over_L0");
   }
-  double range() const { return std::sqrt(r2_max); }
-  // first_layer: pair weight and the layer factor s(r_min).
-  template <class R>
-  R pair_weight(R r) const {
-    const R t = R(1) - r / R(zero);
-    return t * t;
+  // The scene records the quantity it gave; the other follows again on reading.
+  bool written(std::string_view param) const {
+    return param != (slip_given ? "eta_star" : "slip_length");
   }
-  double layer_factor(double r_min) const {
-    if (r_min <= full) return 1.0;
-    if (r_min >= zero) return 0.0;
-    return (zero - r_min) * inv_span;
+  // Once the material's eta and L0 are known: the other quantity by Eq. 18.
+  void resolve(const ForceContext& ctx) {
+    const double a = area_over_L0;
+    if (slip_given) {
+      eta_star = eta_star_from_slip(ctx.eta, ctx.L0, slip_length, a);
+    } else {
+      slip_length = slip_from_eta_star(ctx.eta, ctx.L0, eta_star, a);
+      if (slip_length < 0)
+        throw SceneError("/forces/interfacial_viscosity/eta_star",
+                         "eta_star above eta / area_over_L0 gives a negative slip length by "
+                         "Eq. 18; allowed [0, eta / area_over_L0]");
+    }
   }
-  // Largest damping rate coef * n / m the force can put on one particle: the
-  // explicit step needs dt * rate well below 2. hard counts the solids a particle
-  // can have within the radius (2 for radius <= sqrt(2) L0 on a square lattice).
-  double damping_rate(double m0) const {
-    const double n = weight == InterfacialWeight::first_layer
-                         ? 1.0
-                         : std::max(2.0, 3.14159 * radius_over_L0 * radius_over_L0);
-    return coef * n / m0;
+  // eta* = 0 is the force switched off: not compiled into the loop at all.
+  bool active() const { return eta_star > 0; }
+
+  struct Prepared {
+    static constexpr bool enabled = true;
+    static constexpr bool kSolidOnly = true;
+    InterfacialWeight weight = InterfacialWeight::hard;
+    // The pair coefficient c = 2 a eta* (F = -c dv_t per pair or per
+    // first-layer particle), the squared search radius, the layer bounds.
+    double coef = 0, r2_max = 0, full = 0, zero = 0, inv_span = 0;
+    double rho_max = kInf;  // interfacial only on liquid below this density
+    double radius_over_L0 = 1;
+    DCA_INLINE bool hard() const { return weight == InterfacialWeight::hard; }
+    double range() const { return std::sqrt(r2_max); }
+    double solid_reach() const { return range(); }
+    // first_layer: pair weight and the layer factor s(r_min).
+    template <class R>
+    DCA_INLINE R pair_weight(R r) const {
+      const R t = R(1) - r / R(zero);
+      return t * t;
+    }
+    double layer_factor(double r_min) const {
+      if (r_min <= full) return 1.0;
+      if (r_min >= zero) return 0.0;
+      return (zero - r_min) * inv_span;
+    }
+    // Largest damping rate coef * n / m the force can put on one particle: the
+    // explicit step needs dt * rate well below 2. hard counts the solids a particle
+    // can have within the radius (2 for radius <= sqrt(2) L0 on a square lattice).
+    double damping_rate(double m0) const {
+      const double n = weight == InterfacialWeight::first_layer
+                           ? 1.0
+                           : std::max(2.0, 3.14159 * radius_over_L0 * radius_over_L0);
+      return coef * n / m0;
+    }
+    // A drag of rate k on the first layer: the explicit kick is stable for
+    // dt k < 2, and dt <= 2 cfl_viscous / k keeps it accurate.
+    double viscous_dt(const ForceContext& ctx, double cfl_viscous) const {
+      const double k = damping_rate(ctx.m0);
+      return k > 0 ? 2.0 * cfl_viscous / k : kInf;
+    }
+
+    // Per particle: the squared radius within which solids count, or -1 where
+    // the particle is outside the scope (contact_line_density).
+    template <class I>
+    DCA_INLINE auto begin(const I& i) const {
+      using R = decltype(i.rhoi);
+      return double(i.rhoi) < rho_max ? R(r2_max) : R(-1);
+    }
+    // Tangential slip against a solid neighbour (Eq. 17): sums of w, w dv_t
+    // (slots 0-3) and the nearest solid's r^2 (min slot 0). hard: w = c / m_i,
+    // each pair's drag summed; first_layer: w = (1 - r / layer_zero)^2.
+    template <class P, class L>
+    DCA_INLINE auto accumulate(const P& p, const L& r2_in) const {
+      using R = decltype(p.r2);
+      constexpr R kBig = std::numeric_limits<R>::max();
+      const bool on = p.other & (p.sj != R(0)) & (p.r2 <= r2_in);
+      const R n = (p.dv0 * p.dx0 + p.dv1 * p.dx1 + p.dv2 * p.dx2) / p.r2;
+      const R t0 = p.dv0 - n * p.dx0, t1 = p.dv1 - n * p.dx1, t2 = p.dv2 - n * p.dx2;
+      const R w = hard() ? R(coef) * p.inv_mi : pair_weight(std::sqrt(p.r2));
+      Accum<R, 4, 1> a;
+      a.sum[0] = on ? w : R(0);
+      a.sum[1] = on ? w * t0 : R(0);
+      a.sum[2] = on ? w * t1 : R(0);
+      a.sum[3] = on ? w * t2 : R(0);
+      a.min[0] = on ? p.r2 : kBig;
+      return a;
+    }
+    // hard: the summed drag. first_layer: the weighted mean slip, scaled by the
+    // layer factor of the nearest solid.
+    template <class I, class L, class A, class V>
+    DCA_INLINE void finish(const I& i, const L&, const A& a, V& acc) const {
+      using R = decltype(i.mi);
+      const R sw = a.sum[0];
+      double k = 1.0;
+      if (!hard())
+        k = sw > R(0) ? coef / double(i.mi) * layer_factor(std::sqrt(double(a.min[0]))) / double(sw)
+                      : 0.0;
+      acc[0] -= k * double(a.sum[1]);
+      acc[1] -= k * double(a.sum[2]);
+      if constexpr (V::RowsAtCompileTime > 2) acc[2] -= k * double(a.sum[3]);
+    }
+  };
+  Prepared prepare(const ForceContext& ctx) const {
+    Prepared p;
+    p.weight = weight;
+    p.radius_over_L0 = radius_over_L0;
+    p.coef = 2.0 * area_over_L0 * eta_star;
+    p.full = layer_full_over_L0 * ctx.L0;
+    p.zero = layer_zero_over_L0 * ctx.L0;
+    p.inv_span = 1.0 / (p.zero - p.full);
+    const double r = p.hard() ? radius_over_L0 * ctx.L0 * (1.0 + tolerance) : p.zero;
+    p.r2_max = r * r;
+    if (contact_line_density > 0) p.rho_max = contact_line_density * ctx.rho0;
+    return p;
   }
 };
 

@@ -29,7 +29,7 @@ double zero_virial_amplitude(double eps0, double eps, double rc, int dim) {
   return att / rep;
 }
 
-double mean_field_virial_per_alpha(const PairLaw& law, double L0) {
+double mean_field_virial_per_alpha(const PreparedPairLaw& law, double L0) {
   const double n = 1.0 / (L0 * L0);
   return std::visit(
       [&](const auto& l) {
@@ -40,7 +40,7 @@ double mean_field_virial_per_alpha(const PairLaw& law, double L0) {
       law);
 }
 
-ForceProfile force_profile(const PairLaw& law) {
+ForceProfile force_profile(const PreparedPairLaw& law) {
   return std::visit(
       [](const auto& l) {
         ForceProfile fp;
@@ -60,7 +60,7 @@ ForceProfile force_profile(const PairLaw& law) {
       law);
 }
 
-double mean_field_gamma_per_alpha(const PairLaw& law, double L0) {
+double mean_field_gamma_per_alpha(const PreparedPairLaw& law, double L0) {
   const double n = 1.0 / (L0 * L0);
   return std::visit(
       [&](const auto& l) {

@@ -16,7 +16,6 @@
 namespace dca::core {
 
 struct LiuMeakinHuang {
-  static constexpr bool enabled = true;
   static constexpr const char* kName = "liu_meakin_huang";
   double S;
   double C;
@@ -34,25 +33,33 @@ struct LiuMeakinHuang {
        &LiuMeakinHuang::h2_over_h},
   }};
 
+  struct Prepared;
+  Prepared prepare(double h, double L0, int dim) const;
+};
+
+struct LiuMeakinHuang::Prepared : LiuMeakinHuang {
+  static constexpr bool enabled = true;
   double h1 = 0, h2 = 0, amp = 0, scale = 0;
-  int dim = 2;
-  void prepare(double h, double L0) {
-    h1 = h1_over_h * h;
-    h2 = h2_over_h * h;
-    amp = C > 0.0 ? C : std::pow(h2 / h1, dim + 1);
-    scale = S / L0;
-  }
   double range() const { return 2.0 * (h1 > h2 ? h1 : h2); }
   double f(double r) const { return f_t(r); }
   template <class R>
-  R f_t(R r) const {
+  DCA_INLINE R f_t(R r) const {
     using W = CubicSplineKernel<2>;
     return R(scale) * (R(amp) * W::shape(r / R(h1)) - W::shape(r / R(h2)));
   }
   template <class R>
-  R f_of(R r, R /*r2*/) const {
+  DCA_INLINE R f_of(R r, R /*r2*/) const {
     return f_t(r);
   }
 };
+
+inline LiuMeakinHuang::Prepared LiuMeakinHuang::prepare(double h, double L0, int dim) const {
+  Prepared p{*this};
+  p.h1 = h1_over_h * h;
+  p.h2 = h2_over_h * h;
+  p.amp = C > 0.0 ? C : std::pow(p.h2 / p.h1, dim + 1);
+  p.scale = S / L0;
+  return p;
+}
 
 }  // namespace dca::core

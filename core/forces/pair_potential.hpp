@@ -15,7 +15,6 @@
 namespace dca::core {
 
 struct PaperPotential {
-  static constexpr bool enabled = true;
   static constexpr const char* kName = "paper_potential";
   double C;
   double D;
@@ -32,24 +31,33 @@ struct PaperPotential {
        &PaperPotential::h2_over_h},
   }};
 
+  struct Prepared;
+  Prepared prepare(double h, double L0, int dim) const;
+};
+
+struct PaperPotential::Prepared : PaperPotential {
+  static constexpr bool enabled = true;
   double h1 = 0, h2 = 0;
-  int dim = 2;
-  void prepare(double h, double /*L0*/) {
-    h1 = h1_over_h * h;
-    h2 = h2_over_h * h;
-  }
   double range() const { return 2.0 * (h1 > h2 ? h1 : h2); }
   // Force per unit alpha (1/m), positive = repulsive.
   double f(double r) const { return f_t(r); }
   template <class R>
-  R f_t(R r) const {
+  DCA_INLINE R f_t(R r) const {
     using S = CubicSplineKernel<2>;
     return -(R(C) * S::dshape(r / R(h1)) / R(h1) - R(D) * S::dshape(r / R(h2)) / R(h2));
   }
   template <class R>
-  R f_of(R r, R /*r2*/) const {
+  DCA_INLINE R f_of(R r, R /*r2*/) const {
     return f_t(r);
   }
 };
+
+inline PaperPotential::Prepared PaperPotential::prepare(double h, double /*L0*/,
+                                                        int /*dim*/) const {
+  Prepared p{*this};
+  p.h1 = h1_over_h * h;
+  p.h2 = h2_over_h * h;
+  return p;
+}
 
 }  // namespace dca::core

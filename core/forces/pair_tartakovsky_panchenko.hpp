@@ -20,7 +20,6 @@ namespace dca::core {
 double zero_virial_amplitude(double eps0, double eps, double rc, int dim);
 
 struct TartakovskyPanchenko {
-  static constexpr bool enabled = true;
   static constexpr const char* kName = "tartakovsky_panchenko";
   double S;
   double A;
@@ -41,28 +40,40 @@ struct TartakovskyPanchenko {
        &TartakovskyPanchenko::eps0_over_eps},
   }};
 
+  // The law at smoothing length h, spacing L0 and dimension dim: its parameters
+  // and what follows from them.
+  struct Prepared;
+  Prepared prepare(double h, double L0, int dim) const;
+};
+
+struct TartakovskyPanchenko::Prepared : TartakovskyPanchenko {
+  static constexpr bool enabled = true;
   double rc = 0, inv2e0 = 0, inv2e = 0, amp = 0, shift = 0, scale = 0;
-  int dim = 2;
-  void prepare(double h, double L0) {
-    rc = cutoff_over_h * h;
-    const double eps = eps_over_cutoff * rc, eps0 = eps0_over_eps * eps;
-    inv2e0 = 1.0 / (2.0 * eps0 * eps0);
-    inv2e = 1.0 / (2.0 * eps * eps);
-    amp = A > 0.0 ? A : zero_virial_amplitude(eps0, eps, rc, dim);
-    shift = amp * std::exp(-rc * rc * inv2e0) - std::exp(-rc * rc * inv2e);
-    scale = S / L0;
-  }
   double range() const { return rc; }
+  // Force per unit alpha (1/m), positive = repulsive.
   double f(double r) const { return f_r2(r * r); }
   template <class R>
-  R f_r2(R r2) const {
+  DCA_INLINE R f_r2(R r2) const {
     return R(scale) * (R(amp) * fast_exp(-r2 * R(inv2e0)) - fast_exp(-r2 * R(inv2e)) - R(shift));
   }
   // f from r and r^2 (the pair loop has both); this law needs only r^2.
   template <class R>
-  R f_of(R /*r*/, R r2) const {
+  DCA_INLINE R f_of(R /*r*/, R r2) const {
     return f_r2(r2);
   }
 };
+
+inline TartakovskyPanchenko::Prepared TartakovskyPanchenko::prepare(double h, double L0,
+                                                                    int dim) const {
+  Prepared p{*this};
+  p.rc = cutoff_over_h * h;
+  const double eps = eps_over_cutoff * p.rc, eps0 = eps0_over_eps * eps;
+  p.inv2e0 = 1.0 / (2.0 * eps0 * eps0);
+  p.inv2e = 1.0 / (2.0 * eps * eps);
+  p.amp = A > 0.0 ? A : zero_virial_amplitude(eps0, eps, p.rc, dim);
+  p.shift = p.amp * std::exp(-p.rc * p.rc * p.inv2e0) - std::exp(-p.rc * p.rc * p.inv2e);
+  p.scale = S / L0;
+  return p;
+}
 
 }  // namespace dca::core

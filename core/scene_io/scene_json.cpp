@@ -5,6 +5,9 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
 
 #include "core/errors.hpp"
 #include "core/scene_io/json_fields.hpp"
@@ -27,13 +30,13 @@ PairLaw parse_law(std::size_t index, const json& own, const std::string& path,
   }
 }
 
-PairForceSpec parse_pair_force(const json& j, const std::string& path) {
+PairForce parse_pair_force(const json& j, const std::string& path) {
   require_object(j, path);
-  const std::size_t law =
-      j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption) : kPairLawOption.default_value();
+  const std::size_t law = j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption)
+                                            : kPairLawOption.default_value();
   std::vector<std::string> extra = {"law"};
   for (const auto& s : PairStrengthParams::kParams) extra.emplace_back(s.name);
-  PairForceSpec spec;
+  PairForce spec;
   json strengths = json::object(), own = json::object();
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (it.key() == "law") continue;
@@ -48,34 +51,69 @@ PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   return spec;
 }
 
-// eta_star or slip_length, not both; the other is filled in by Eq. 18 once the
-// material's eta and L0 are known (finish_interfacial).
-InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
-  require_object(j, path);
-  auto iv = parse_params<InterfacialViscosity>(j, path, {"weight"});
-  const bool has_eta = j.contains("eta_star"), has_ls = j.contains("slip_length");
-  if (has_eta == has_ls)
-    throw SceneError(path, "give exactly one of eta_star (Pa s) and slip_length (m)");
-  iv.slip_given = has_ls;
-  if (j.contains("weight"))
-    iv.weight = enum_at(j["weight"], path + "/weight", kInterfacialWeightOption);
-  if (!(iv.layer_zero_over_L0 > iv.layer_full_over_L0))
-    throw SceneError(path + "/layer_zero_over_L0", "must exceed layer_full_over_L0");
-  return iv;
+// /forces/<key> for model M: its parameter table, its enumerated options, and
+// its own checks of what was given (parsed()).
+template <class M>
+M parse_model(const json& j, const std::string& path) {
+  if constexpr (std::is_same_v<M, PairForce>) {
+    return parse_pair_force(j, path);
+  } else {
+    std::vector<std::string> extra;
+    if constexpr (requires { M::kOptions; })
+      std::apply([&](const auto&... o) { (extra.emplace_back(o.name()), ...); }, M::kOptions);
+    M m = parse_params<M>(j, path, extra);
+    if constexpr (requires { M::kOptions; })
+      std::apply(
+          [&](const auto&... o) {
+            (
+                [&](const auto& opt) {
+                  const std::string name(opt.name());
+                  if (j.contains(name))
+                    m.*(opt.field) = enum_at(j[name], path + "/" + name, *opt.option);
+                }(o),
+                ...);
+          },
+          M::kOptions);
+    if constexpr (requires { m.parsed(path, [](std::string_view) { return true; }); })
+      m.parsed(path, [&](std::string_view key) { return j.contains(std::string(key)); });
+    return m;
+  }
 }
 
-void finish_interfacial(Scene& s) {
-  auto& iv = *s.forces.interfacial_viscosity;
-  const double eta = s.material.eta, L0 = s.resolution.L0, a = iv.area_over_L0;
-  if (iv.slip_given) {
-    iv.eta_star = InterfacialViscosity::eta_star_from_slip(eta, L0, iv.slip_length, a);
-  } else {
-    iv.slip_length = InterfacialViscosity::slip_from_eta_star(eta, L0, iv.eta_star, a);
-    if (iv.slip_length < 0)
-      throw SceneError("/forces/interfacial_viscosity/eta_star",
-                       "eta_star above eta / area_over_L0 gives a negative slip length by Eq. 18; "
-                       "allowed [0, eta / area_over_L0]");
-  }
+// /forces: each model of the list under its key, at most one of an exclusive
+// group (one bulk viscosity per scene).
+void parse_forces(const json& f, Forces& forces) {
+  std::vector<std::string> keys;
+  ForceModels::for_each([&]<class E>() { keys.emplace_back(E::Model::kKey); });
+  check_keys(f, "/forces", keys);
+  std::vector<std::pair<std::string_view, std::string_view>> groups;  // group, key
+  ForceModels::for_each([&]<class E>() {
+    using M = typename E::Model;
+    auto& field = forces.*E::field;
+    const std::string key(M::kKey), path = "/forces/" + key;
+    field.reset();
+    if (!f.contains(key)) return;
+    field = parse_model<M>(f[key], path);
+    if constexpr (requires { M::kExclusive; }) {
+      for (const auto& [group, other] : groups)
+        if (group == M::kExclusive)
+          throw SceneError(path, "one " + std::string(group) + " per scene: remove " +
+                                     std::string(other) + " or this");
+      groups.emplace_back(M::kExclusive, M::kKey);
+    }
+  });
+}
+
+// What a model may resolve once the scene is read (Eq. 18 needs eta and L0).
+void resolve_forces(Scene& s) {
+  ForceContext ctx;
+  ctx.L0 = s.resolution.L0;
+  ctx.eta = s.material.eta;
+  ForceModels::for_each([&]<class E>() {
+    auto& field = s.forces.*E::field;
+    if constexpr (requires { field->resolve(ctx); })
+      if (field) field->resolve(ctx);
+  });
 }
 
 }  // namespace
@@ -120,38 +158,7 @@ Scene parse_scene(const json& j) {
   if (j.contains("density")) s.density = enum_at(j["density"], "/density", kDensityOption);
   if (!j.contains("forces"))
     throw SceneError("/forces", "required: the forces the scene uses, by name");
-  {
-    const json& f = j["forces"];
-    check_keys(f, "/forces",
-               {"pressure", "artificial_viscosity", "laminar_viscosity", "interfacial_viscosity",
-                "pair_force", "gravity", "wall_repulsion"});
-    s.forces.pressure = f.contains("pressure");
-    if (s.forces.pressure) {
-      check_keys(f["pressure"], "/forces/pressure", {"wall"});
-      if (f["pressure"].contains("wall"))
-        s.forces.wall_pressure =
-            enum_at(f["pressure"]["wall"], "/forces/pressure/wall", kWallPressureOption);
-    }
-    if (f.contains("artificial_viscosity"))
-      s.forces.artificial_viscosity = parse_params<MonaghanViscosity>(
-          f["artificial_viscosity"], "/forces/artificial_viscosity");
-    if (f.contains("laminar_viscosity"))
-      s.forces.laminar_viscosity =
-          parse_params<MorrisViscosity>(f["laminar_viscosity"], "/forces/laminar_viscosity");
-    if (s.forces.artificial_viscosity && s.forces.laminar_viscosity)
-      throw SceneError("/forces/laminar_viscosity",
-                       "one bulk viscosity per scene: remove artificial_viscosity or this");
-    if (f.contains("interfacial_viscosity"))
-      s.forces.interfacial_viscosity =
-          parse_interfacial(f["interfacial_viscosity"], "/forces/interfacial_viscosity");
-    if (f.contains("pair_force"))
-      s.forces.pair_force = parse_pair_force(f["pair_force"], "/forces/pair_force");
-    if (f.contains("gravity"))
-      s.forces.gravity = parse_params<Gravity>(f["gravity"], "/forces/gravity");
-    if (f.contains("wall_repulsion"))
-      s.forces.wall_repulsion =
-          parse_params<MonaghanKajtarWall>(f["wall_repulsion"], "/forces/wall_repulsion");
-  }
+  parse_forces(j["forces"], s.forces);
   if (!j.contains("geometry"))
     throw SceneError("/geometry", "required: at least one particle block");
   {
@@ -243,7 +250,7 @@ Scene parse_scene(const json& j) {
                        "the substrate block's velocity and start_time are set by /substrate");
     s.substrate = sub;
   }
-  if (s.forces.interfacial_viscosity) finish_interfacial(s);
+  resolve_forces(s);
   if (j.contains("output")) {
     check_keys(j["output"], "/output", {"vtk"});
     if (j["output"].contains("vtk")) {

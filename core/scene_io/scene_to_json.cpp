@@ -3,6 +3,8 @@
 // whole resolved scene and hashes and re-runs do not depend on defaults.
 #include "core/scene_io/scene_json.hpp"
 
+#include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <variant>
 
@@ -12,6 +14,47 @@ namespace dca::core {
 
 using nlohmann::json;
 using namespace json_fields;
+
+namespace {
+
+// A model's spec: its parameters (those it writes: a model may record only the
+// quantity the scene gave) and its enumerated options by name.
+template <class M>
+json model_to_json(const M& m) {
+  json o = params_to_json(m);
+  if constexpr (requires { m.written(std::string_view{}); })
+    for (const auto& spec : M::kParams)
+      if (!m.written(spec.name)) o.erase(std::string(spec.name));
+  if constexpr (requires { M::kOptions; })
+    std::apply(
+        [&](const auto&... opt) {
+          ((o[std::string(opt.name())] = opt.option->name_of(m.*(opt.field))), ...);
+        },
+        M::kOptions);
+  return o;
+}
+
+// The pair force: the law's parameters and name, and the strengths.
+template <>
+json model_to_json(const PairForce& pf) {
+  json pj = std::visit(
+      [](const auto& l) {
+        using L = std::decay_t<decltype(l)>;
+        if constexpr (std::is_same_v<L, NoPairForce>)
+          return json::object();
+        else {
+          json o = params_to_json(l);
+          o["law"] = L::kName;
+          return o;
+        }
+      },
+      pf.law);
+  pj["alpha1"] = pf.strengths.alpha1;
+  pj["alpha2"] = pf.strengths.alpha2;
+  return pj;
+}
+
+}  // namespace
 
 json scene_to_json(const Scene& s) {
   json j;
@@ -26,40 +69,9 @@ json scene_to_json(const Scene& s) {
   j["numerics"]["pair_precision"] = kPrecisionOption.name_of(s.numerics.pair_precision);
   j["density"] = kDensityOption.name_of(s.density);
   json f = json::object();
-  if (s.forces.pressure)
-    f["pressure"] = {{"wall", kWallPressureOption.name_of(s.forces.wall_pressure)}};
-  if (s.forces.artificial_viscosity)
-    f["artificial_viscosity"] = params_to_json(*s.forces.artificial_viscosity);
-  if (s.forces.laminar_viscosity)
-    f["laminar_viscosity"] = params_to_json(*s.forces.laminar_viscosity);
-  if (s.forces.interfacial_viscosity) {
-    // The quantity the scene gave is written, the other follows again on reading.
-    const auto& iv = *s.forces.interfacial_viscosity;
-    json o = params_to_json(iv);
-    o.erase(iv.slip_given ? "eta_star" : "slip_length");
-    o["weight"] = kInterfacialWeightOption.name_of(iv.weight);
-    f["interfacial_viscosity"] = o;
-  }
-  if (s.forces.pair_force) {
-    const auto& pf = *s.forces.pair_force;
-    json pj = std::visit(
-        [](const auto& l) {
-          using L = std::decay_t<decltype(l)>;
-          if constexpr (std::is_same_v<L, NoPairForce>)
-            return json::object();
-          else {
-            json o = params_to_json(l);
-            o["law"] = L::kName;
-            return o;
-          }
-        },
-        pf.law);
-    pj["alpha1"] = pf.strengths.alpha1;
-    pj["alpha2"] = pf.strengths.alpha2;
-    f["pair_force"] = pj;
-  }
-  if (s.forces.gravity) f["gravity"] = params_to_json(*s.forces.gravity);
-  if (s.forces.wall_repulsion) f["wall_repulsion"] = params_to_json(*s.forces.wall_repulsion);
+  ForceModels::for_each([&]<class E>() {
+    if (const auto& m = s.forces.*E::field) f[std::string(E::Model::kKey)] = model_to_json(*m);
+  });
   j["forces"] = f;
   json blocks = json::array();
   for (const auto& b : s.blocks)
