@@ -54,8 +54,8 @@ struct OptionInfo {
 
 template <class E, std::size_t N>
 OptionInfo describe(const EnumOption<E, N>& o) {
-  OptionInfo info{std::string(o.key), std::string(o.description), std::string(o.values[0].name),
-                  {}};
+  OptionInfo info{
+      std::string(o.key), std::string(o.description), std::string(o.values[0].name), {}};
   for (const auto& v : o.values) info.values.emplace_back(v.name, v.description);
   return info;
 }

@@ -144,7 +144,8 @@ inline constexpr EnumOption<WallPressure, 2> kWallPressureOption{
     "mode",
     "the pressure term of a liquid-solid pair",
     {{{"symmetric", WallPressure::symmetric, "Eq. 9 with the solid's own pressure, floored at 0"},
-      {"mirror", WallPressure::mirror, "the liquid's own pressure for the wall's, 2 max(P_i,0)/rho_i^2"}}}};
+      {"mirror", WallPressure::mirror,
+       "the liquid's own pressure for the wall's, 2 max(P_i,0)/rho_i^2"}}}};
 
 struct Forces {
   bool pressure = true;  // Tait EOS + symmetric gradient; off only for tests

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "core/scene_io/scene_json.hpp"
 #include "core/physics_version.hpp"
+#include "core/scene_io/scene_json.hpp"
 #include "core/version.hpp"
 #include "studies/calibration_json.hpp"
 #include "studies/sha256.hpp"

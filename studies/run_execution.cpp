@@ -7,9 +7,9 @@
 #include <exception>
 
 #include "core/errors.hpp"
+#include "core/physics_version.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
-#include "core/physics_version.hpp"
 #include "core/version.hpp"
 
 using nlohmann::json;

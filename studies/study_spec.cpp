@@ -118,7 +118,9 @@ const char* to_string(StudyType t) {
   return "sweep";
 }
 
-std::string expand_param(const std::string& name) { return core::expand_alias(name); }
+std::string expand_param(const std::string& name) {
+  return core::expand_alias(name);
+}
 
 StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std::string& label) {
   return with_label(label, [&] {

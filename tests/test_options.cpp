@@ -66,7 +66,8 @@ TEST_CASE("Options: the pair-law table names each law by its own kName", "[optio
     pick(std::integral_constant<std::size_t, 2>{});
     pick(std::integral_constant<std::size_t, 3>{});
     REQUIRE(law.index() == v.value);
-    const char* name = std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kName; }, law);
+    const char* name =
+        std::visit([](const auto& l) { return std::decay_t<decltype(l)>::kName; }, law);
     CHECK(v.name == name);
   }
 }
@@ -102,8 +103,8 @@ TEST_CASE("Options: an unknown value is named with its path and the allowed valu
     FAIL("no error");
   } catch (const SceneError& e) {
     CHECK(e.path() == "/substrate/direction");
-    CHECK(std::string(e.what()).find("unknown direction 'sideways'; allowed: advancing, receding") !=
-          std::string::npos);
+    CHECK(std::string(e.what()).find(
+              "unknown direction 'sideways'; allowed: advancing, receding") != std::string::npos);
   }
 }
 

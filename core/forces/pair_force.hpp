@@ -33,7 +33,8 @@ inline constexpr EnumOption<std::size_t, 3> kPairLawOption{
     "forces.pair_force.law",
     "law",
     "the pair force's shape",
-    {{{TartakovskyPanchenko::kName, 1, "Tartakovsky & Panchenko (2016), difference of two Gaussians (dca's default)"},
+    {{{TartakovskyPanchenko::kName, 1,
+       "Tartakovsky & Panchenko (2016), difference of two Gaussians (dca's default)"},
       {PaperPotential::kName, 2, "the paper's Eqs. 13-15, a potential of two cubic splines"},
       {LiuMeakinHuang::kName, 3, "Liu, Meakin & Huang (2006), combination of cubic splines"}}}};
 

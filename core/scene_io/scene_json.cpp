@@ -29,8 +29,8 @@ PairLaw parse_law(std::size_t index, const json& own, const std::string& path,
 
 PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   require_object(j, path);
-  const std::size_t law =
-      j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption) : kPairLawOption.default_value();
+  const std::size_t law = j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption)
+                                            : kPairLawOption.default_value();
   std::vector<std::string> extra = {"law"};
   for (const auto& s : PairStrengthParams::kParams) extra.emplace_back(s.name);
   PairForceSpec spec;
