@@ -239,8 +239,8 @@ def fig_inversion(ctx):
     if isinstance(ver, dict) and ok(ver.get("eta_star"), ver.get("misfit")):
         a1.plot([ver["eta_star"]], [ver["misfit"]], "gD", label="verification (simulated)")
     steps = [s for s in dig(r, "refinement", "steps") or [] if isinstance(s, dict)]
-    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps if ok(s.get("eta_star"),
-                                                                          s.get("simulated_misfit"))]
+    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps
+          if ok(s.get("eta_star"), s.get("simulated_misfit"))]
     if sm:
         a1.plot(*zip(*sm), "kx", label="refinement simulations")
     a1.set_xlabel("η* (Pa s)")

@@ -148,8 +148,8 @@ def fig_speed_error(ctx):
         strip.grid(alpha=0.25, axis="x", which="both")
     return {"fig": fig, "caption": f"{len(levers)} lever(s); the reference of each lever is drawn on "
                                    "the strip below its panel (error 0 cannot be shown on a log axis).",
-            "tables": [("Reference and machine per lever", ["lever", "study", "reference rule",
-                                                             "reference setting", "runs made with"],
+            "tables": [("Reference and machine per lever",
+                        ["lever", "study", "reference rule", "reference setting", "runs made with"],
                         machines),
                        ("Runs (compare wall times at equal threads)",
                         ["lever", "setting", "run", "threads", "wall (s)", "value", "error",

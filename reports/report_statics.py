@@ -57,12 +57,13 @@ def fig_gamma_alpha1(ctx):
     return {"fig": fig,
             "caption": f"Calibration #{cal['id']} (scene {res.get('scene', '?')}): "
                        f"{len(good)} points with a γ" + (f", {failed} without" if failed else "") + ".",
-            "tables": [("Fit", ["slope (1/m²)", "± slope", "intercept (N/m)", "± intercept", "R²",
-                                "target γ (N/m)", "α1 for target (J)"],
-                        [[fit.get("slope"), fit.get("slope_stderr"), fit.get("intercept"),
-                          fit.get("intercept_stderr"), fit.get("r2"), res.get("target_gamma"), a_t]]),
-                       ("Points", ["α1 (J)", "γ (N/m)", "γ std (N/m)", "radius (m)", "shape error",
-                                   "steps", "wall (s)", "termination"], rows)],
+            "tables": [
+                ("Fit", ["slope (1/m²)", "± slope", "intercept (N/m)", "± intercept", "R²",
+                         "target γ (N/m)", "α1 for target (J)"],
+                 [[fit.get("slope"), fit.get("slope_stderr"), fit.get("intercept"),
+                   fit.get("intercept_stderr"), fit.get("r2"), res.get("target_gamma"), a_t]]),
+                ("Points", ["α1 (J)", "γ (N/m)", "γ std (N/m)", "radius (m)", "shape error",
+                            "steps", "wall (s)", "termination"], rows)],
             "prov": store.provenance(cal["run_ids"], [res.get("study")])}
 
 

@@ -8,6 +8,8 @@ packages=(
   libsqlite3-dev sqlite3 nlohmann-json3-dev
   catch2 libcli11-dev libbenchmark-dev libomp-dev
   python3 python3-matplotlib
+  # Style checks (scripts/lint.sh): C++ formatting and the reports' Python.
+  clang-format python3-flake8
   # The sanitizer build and the fuzz targets (scripts/sanitize.sh): clang with
   # OpenMP (libomp-dev), the ASan/UBSan/libFuzzer runtimes, llvm-symbolizer.
   clang libclang-rt-14-dev llvm

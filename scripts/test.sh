@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The test suite, as CI runs it (.ci/run): set-up, Release build, every ctest
+# The test suite, as CI runs it (.ci/run): set-up, style (scripts/lint.sh:
+# clang-format and flake8), Release build, every ctest
 # test, then the CI-sized ASan + UBSan build, its tests and 20 s of fuzzing
 # per parser (scripts/sanitize.sh --ci).
 #   --quick         leaves out the long physics validations (ctest label "long")
@@ -27,6 +28,8 @@ phase_done() {
 trap 'echo "test: phases: ${phases}then stopped (rc $?) after $SECONDS s"' ERR
 ./scripts/setup.sh
 phase_done setup
+./scripts/lint.sh
+phase_done lint
 ./scripts/build.sh
 phase_done build
 (cd build && OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ctest --output-on-failure -j "$(nproc)" \
