@@ -7,6 +7,7 @@
 
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
+#include "core/physics_version.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
 #include "core/version.hpp"
@@ -57,7 +58,9 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
             {"particles", r.particles},
             {"neighbours_mean", r.neighbours_mean},
             {"steps_per_s", r.steps / std::max(r.wall_s, 1e-9)}};
-  j["engine"] = {{"version", dca::core::version()}, {"git_hash", dca::core::git_hash()}};
+  j["engine"] = {{"version", dca::core::version()},
+                 {"physics_version", dca::core::kPhysicsVersion},
+                 {"git_hash", dca::core::git_hash()}};
   j["warnings"] = r.warnings;
   for (const auto& w : r.warnings) std::fprintf(stderr, "dca: warning: %s\n", w.c_str());
   for (const auto& [k, v] : r.summary) j[k] = v;

@@ -117,7 +117,8 @@ def render_figure(name, title, func, ctx, figdir):
 def engine_summary(store):
     out = {}
     for r in store.runs.values():
-        v = out.setdefault(r["engine_version"], {"runs": 0, "git": set(), "build": set()})
+        key = f"{r['engine_version']}, physics {r['physics_version']}"
+        v = out.setdefault(key, {"runs": 0, "git": set(), "build": set()})
         v["runs"] += 1
         v["git"].add(r["git_hash"])
         v["build"].add(r["build_type"])
@@ -160,7 +161,7 @@ def write_html(path, store, data, entries, results, generated):
          f"<p>Store: <code>{e(os.path.abspath(store.path))}</code> (schema version {store.version}, "
          f"{len(store.runs)} runs, {len(store.studies)} study rows)</p>",
          f"<p>Generated: {e(generated)}</p>", f"<p>Report engine: {eng_line}</p>",
-         "<p>Engine versions in runs.engine_version: " +
+         "<p>Engine and physics versions of the runs (runs.engine_version, runs.physics_version): " +
          (e("; ".join(runs_eng)) if runs_eng else "none (no runs)") + "</p>",
          "<p id='image-check'>images loaded: (checking)</p></header>", "<nav><ul>"]
     for ent in entries:

@@ -44,11 +44,15 @@ class Store:
                 self.studies[sid] = {"name": name, "type": typ}
         self.runs = {}
         if "runs" in self.tables:
+            # runs.physics_version exists from schema version 4 on; older runs read as 0.
+            has_pv = any(c[1] == "physics_version" for c in q("PRAGMA table_info(runs)"))
+            pv = "physics_version" if has_pv else "0"
             for row in q("SELECT id, scene_name, scene_json, engine_version, git_hash, build_type,"
-                         " threads, wall_s, steps, particles, termination, summary_json"
+                         " threads, wall_s, steps, particles, termination, summary_json, " + pv +
                          " FROM runs ORDER BY id"):
                 keys = ("id", "scene_name", "scene", "engine_version", "git_hash", "build_type",
-                        "threads", "wall_s", "steps", "particles", "termination", "summary")
+                        "threads", "wall_s", "steps", "particles", "termination", "summary",
+                        "physics_version")
                 r = dict(zip(keys, row))
                 r["scene"], r["summary"] = jload(r["scene"]), jload(r["summary"])
                 self.runs[r["id"]] = r
