@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Distributed studies, measured (README "Distributed studies"):
+# Distributed studies, measured (docs/usage.md, "Distributed studies (MPI)"):
 #  1. the quick suite (studies/presets/quick.json, 17 runs) locally and on
 #     mpirun -n 2 and -n 3 (1 and 2 worker ranks), each into a fresh store;
 #  2. the dispatch overhead per run: studies of N tiny runs (12 x 12 droplet,

@@ -80,7 +80,7 @@ def fig_normalised(ctx):
             lab = f"{label} (θs = {fmt(fnum(corr.get('theta_s')))}°)"
             cx = ca
             if key == "seebergh_berg_x":
-                # Its two branches do not meet at Ca = 1e-3 (README "Fits and inversion"): where
+                # Its two branches do not meet at Ca = 1e-3 (docs/results/fits_inversion.md): where
                 # x falls as Ca rises the next branch starts, and no line may join them.
                 cut = np.where(np.diff(v) < 0)[0] + 1
                 cx, v = np.insert(ca, cut, np.nan), np.insert(v, cut, np.nan)

@@ -26,7 +26,7 @@ set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
   PASS_REGULAR_EXPRESSION "--precision: allowed double, float")
 
 # The hard-case stability suite, CI-sized (the full suite: dca selftest --hard,
-# about 10 minutes here; README "Reliability").
+# about 10 minutes here; docs/results/reliability.md).
 add_test(NAME "Stability: dca selftest --hard --quick meets every expectation"
          COMMAND dca selftest --hard --quick -q --threads 1)
 

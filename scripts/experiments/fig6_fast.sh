@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The paper's Fig. 6 study (theta_d against substrate speed, 12 speeds from
 # 0.002 to 20 mm/s, advancing and receding, eta* in {0, 0.003} Pa s) with dca's
-# study-level speed levers (README "Measured: speed against error"):
+# study-level speed levers (docs/results/speed_vs_error.md):
 #   - speeds at or above FLOOR run in the capillary tube with the pair loops in
 #     float, the steady stop (theta_d standard error < STOP_SE deg, no drift)
 #     and stable samples from SKIP m of travel on (0.3 mm, as the literal runs);
 #   - speeds below FLOOR take the FLOOR run's angle (rate-independent regime).
 # Two runs at a time, one thread each. reports/fig6_table.py OUT prints the table.
 #   scripts/experiments/fig6_fast.sh OUT [FLOOR_M_PER_S] [STOP_SE] [SKIP] [STOP_WINDOW_S]
-# README "The paper's Fig. 6 study in 17 minutes" ran it with the defaults.
+# docs/results/tube_theta_d.md ("The paper's Fig. 6 study in 17 minutes") ran it with the defaults.
 set -euo pipefail
 out=$1 floor=${2:-0.0016} stop_se=${3:-0.2} skip=${4:-3e-4} window=${5:-0}
 dca=${DCA:-build/cli/dca}

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Speed levers against their error (README "Measured: speed against error"):
+# Speed levers against their error (docs/results/speed_vs_error.md):
 # each run is the scene with one lever changed; `ref_*` / `drop_ref` are the
 # references. One thread per run, two lanes in parallel; results in OUT.
 #   scripts/experiments/levers.sh OUT

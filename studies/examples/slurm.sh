@@ -1,5 +1,5 @@
 #!/bin/bash
-# A SLURM job for a distributed dca study (README "Distributed studies"):
+# A SLURM job for a distributed dca study (docs/usage.md, "Distributed studies (MPI)"):
 #   sbatch studies/examples/slurm.sh studies/presets/fig6.json fig6.db
 # One rank per node would waste a core on rank 0, so: rank 0 (dispatcher and
 # store, nearly idle) shares the first node with that node's workers; every
