@@ -86,10 +86,10 @@ TEST_CASE("Options: every listed value of every scene option parses and is writt
       CHECK(at_path(back, o.key) == name);
     }
   }
-  for (const auto& [name, description] : kPhaseOption.values) {
+  for (const auto& v : kPhaseOption.values) {
     json j = tube;
-    j["geometry"]["blocks"][3]["phase"] = name;
-    CHECK(scene_to_json(parse_scene(j))["geometry"]["blocks"][3]["phase"] == name);
+    j["geometry"]["blocks"][3]["phase"] = v.name;
+    CHECK(scene_to_json(parse_scene(j))["geometry"]["blocks"][3]["phase"] == v.name);
   }
 }
 
