@@ -144,10 +144,10 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
         double every = 20;
         if (which == "droplet") {
           sim.measure_droplet();
-          every = s.droplet_probe ? s.droplet_probe->every : every;
+          if (const auto* d = s.probe<core::DropletProbeSpec>()) every = d->every;
         } else {
           sim.measure_tube();
-          every = s.tube_probe ? s.tube_probe->every : every;
+          if (const auto* t = s.probe<core::TubeProbeSpec>()) every = t->every;
         }
         const double probe = std::chrono::duration<double>(Clock::now() - t0).count() / every;
         const double rss = resident_bytes() - rss0;

@@ -117,10 +117,10 @@ int cmd_params(const Common& c) {
   print_params<MonaghanKajtarWall>("forces.wall_repulsion", out, t);
   print_params<SubstrateSpec>("substrate", out, t);
   print_params<TimeSpec>("time", out, t);
-  print_params<DropletProbeSpec>("probes.droplet", out, t);
-  print_params<SessileProbeSpec>("probes.sessile", out, t);
-  print_params<SlipProbeSpec>("probes.slip", out, t);
-  print_params<TubeProbeSpec>("probes.tube", out, t);
+  for_each_probe([&](auto tag) {
+    using Spec = typename decltype(tag)::type;
+    print_params<Spec>(("probes." + std::string(Spec::kKey)).c_str(), out, t);
+  });
   print_params<SteadySpec>("stop.steady", out, t);
   print_params<VtkSpec>("output.vtk", out, t);
   // Enumerated options and short names: the tables parsing and --set read.

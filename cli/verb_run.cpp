@@ -38,9 +38,10 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
   dca::core::Scene scene = dca::core::load_scene(path, sets);
   if (c.threads) scene.threads = c.threads;
   if (!gamma_from.empty()) {
-    if (!scene.tube_probe || !scene.forces.pair_force)
+    auto* tube = scene.probe<dca::core::TubeProbeSpec>();
+    if (!tube || !scene.forces.pair_force)
       throw std::invalid_argument("--gamma-from needs a scene with a tube probe and a pair force");
-    scene.tube_probe->gamma =
+    tube->gamma =
         gamma_from_calibration(gamma_from, scene.forces.pair_force->strengths.alpha1);
   }
   dca::cli::ProgressPrinter pp(!c.quiet);
@@ -61,7 +62,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
   j["warnings"] = r.warnings;
   for (const auto& w : r.warnings) std::fprintf(stderr, "dca: warning: %s\n", w.c_str());
   for (const auto& [k, v] : r.summary) j[k] = v;
-  if (scene.tube_probe) j["gamma"] = scene.tube_probe->gamma;
+  if (const auto* tube = scene.probe<dca::core::TubeProbeSpec>()) j["gamma"] = tube->gamma;
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";
   } else {

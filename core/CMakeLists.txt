@@ -21,9 +21,13 @@ target_link_libraries(dca_version PUBLIC dca_core_headers)
 add_library(dca_core
   forces/pair_force.cpp
   probes/circle_fit.cpp
+  probes/droplet.cpp
   probes/droplet_probe.cpp
+  probes/sessile.cpp
   probes/sessile_probe.cpp
+  probes/slip.cpp
   probes/slip_probe.cpp
+  probes/tube.cpp
   probes/tube_probe.cpp
   pair_loops_double.cpp
   pair_loops_float.cpp

@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/forces/artificial_viscosity.hpp"
@@ -16,9 +17,7 @@
 #include "core/forces/wall_repulsion.hpp"
 #include "core/options.hpp"
 #include "core/params.hpp"
-#include "core/probes/sessile_probe.hpp"
-#include "core/probes/slip_probe.hpp"
-#include "core/probes/tube_probe.hpp"
+#include "core/probes/registry.hpp"
 #include "core/types.hpp"
 
 namespace dca::core {
@@ -216,17 +215,6 @@ struct TimeSpec {
   }};
 };
 
-// Free-droplet probe: bulk pressure (EOS + pair virial), radius, shape error,
-// gamma = P_bulk R / (Dim - 1) (Young-Laplace, Eq. 21; one radius in 2D).
-struct DropletProbeSpec {
-  double every, bulk_margin_over_h;
-  static constexpr std::array<ParamSpec<DropletProbeSpec>, 2> kParams{{
-      {"every", "steps", 20.0, 1.0, 1e9, false, true, "sampling cadence", &DropletProbeSpec::every},
-      {"bulk_margin_over_h", "-", 3.0, 0.0, 100.0, false, false,
-       "bulk region: r < R - margin (edge excluded)", &DropletProbeSpec::bulk_margin_over_h},
-  }};
-};
-
 // Stop when the windowed mean of gamma changes by less than rel_tol between two
 // consecutive windows and fluctuates within the last window by less than rel_std
 // (standard deviation / mean), after t_min, with the shape error below max_shape_error.
@@ -275,10 +263,7 @@ struct Scene {
   Forces forces;
   std::vector<Block> blocks;
   TimeSpec time = with_defaults<TimeSpec>();
-  std::optional<DropletProbeSpec> droplet_probe;
-  std::optional<SessileProbeSpec> sessile_probe;
-  std::optional<SlipProbeSpec> slip_probe;
-  std::optional<TubeProbeSpec> tube_probe;
+  std::optional<ProbeSpec> probe_spec;  // /probes/<key>: at most one (core/probes/registry.hpp)
   std::optional<SubstrateSpec> substrate;
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
@@ -290,6 +275,16 @@ struct Scene {
   double jitter = 0.0;
   int seed = 0;
   unsigned threads = 0;  // OpenMP threads; 0 = runtime default
+
+  // The probe's spec if the scene's probe is a T, else null.
+  template <class T>
+  const T* probe() const {
+    return probe_spec ? std::get_if<T>(&*probe_spec) : nullptr;
+  }
+  template <class T>
+  T* probe() {
+    return probe_spec ? std::get_if<T>(&*probe_spec) : nullptr;
+  }
 };
 
 }  // namespace dca::core

@@ -10,6 +10,17 @@
 #include "core/vtk_writer.hpp"
 
 namespace dca::core {
+namespace {
+
+// A measurement called on a scene without its probe (tests, dca bench) uses
+// the probe's defaults.
+template <class Spec>
+Spec spec_or_default(const Scene& scene) {
+  const Spec* spec = scene.probe<Spec>();
+  return spec ? *spec : with_defaults<Spec>();
+}
+
+}  // namespace
 
 template <int Dim>
 void Simulation<Dim>::compute_virial_pressure() {
@@ -55,8 +66,8 @@ double Simulation<Dim>::neighbours_mean() {
 template <int Dim>
 DropletMeasurement Simulation<Dim>::measure_droplet() {
   compute_virial_pressure();
-  const double margin =
-      scene_.droplet_probe ? scene_.droplet_probe->bulk_margin_over_h * h_ : 3 * h_;
+  const auto* spec = scene_.probe<DropletProbeSpec>();
+  const double margin = spec ? spec->bulk_margin_over_h * h_ : 3 * h_;
   return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
 }
 
@@ -83,7 +94,7 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
       const double top = reg.hi_now()[1];
       if (top <= yc) y_wall = std::max(y_wall, top);
     }
-    const SessileProbeSpec spec = scene_.sessile_probe.value_or(with_defaults<SessileProbeSpec>());
+    const SessileProbeSpec spec = spec_or_default<SessileProbeSpec>(scene_);
     if (!std::isfinite(y_wall)) {
       SessileMeasurement m;
       m.left.error = m.right.error = "no solid below the liquid";
@@ -113,8 +124,8 @@ SlipMeasurement Simulation<Dim>::measure_slip() {
     }
     const SlipWalls w{bot->hi_now()[1], top->lo_now()[1], bot->factor * bot->v[0],
                       top->factor * top->v[0]};
-    return dca::core::measure_slip(p_, scene_.slip_probe.value_or(with_defaults<SlipProbeSpec>()),
-                                   scene_.resolution.L0, w);
+    return dca::core::measure_slip(p_, spec_or_default<SlipProbeSpec>(scene_), scene_.resolution.L0,
+                                   w);
   }
 }
 
@@ -135,8 +146,8 @@ TubeMeasurement Simulation<Dim>::measure_tube() {
       m.error = "the tube probe needs a solid wall on each side of the liquid";
       return m;
     }
-    return dca::core::measure_tube(p_, scene_.tube_probe.value_or(with_defaults<TubeProbeSpec>()),
-                                   scene_.resolution.L0, xl, xr);
+    return dca::core::measure_tube(p_, spec_or_default<TubeProbeSpec>(scene_), scene_.resolution.L0,
+                                   xl, xr);
   }
 }
 

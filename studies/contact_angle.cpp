@@ -26,7 +26,7 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
       throw std::invalid_argument("alpha2: values must be finite and >= 0 J");
   if (!base.forces.pair_force)
     throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.sessile_probe)
+  if (!base.probe<core::SessileProbeSpec>())
     throw std::invalid_argument("the scene has no sessile probe (/probes/sessile)");
   if (target_theta_deg && !(*target_theta_deg > 0 && *target_theta_deg < 180))
     throw std::invalid_argument("target theta must be in (0, 180) degrees");

@@ -179,10 +179,10 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
       } catch (const std::invalid_argument& e) {
         throw SpecError(where + ": " + e.what());
       }
-      if (spec.type == StudyType::surface_tension && !run.scene.droplet_probe)
+      if (spec.type == StudyType::surface_tension && !run.scene.probe<core::DropletProbeSpec>())
         throw SpecError(
             label + ": /scene: a surface_tension study needs a droplet probe (/probes/droplet)");
-      if (spec.type == StudyType::contact_angle && !run.scene.sessile_probe)
+      if (spec.type == StudyType::contact_angle && !run.scene.probe<core::SessileProbeSpec>())
         throw SpecError(label +
                         ": /scene: a contact_angle study needs a sessile probe (/probes/sessile)");
       if (spec.type != StudyType::sweep && !run.scene.forces.pair_force)

@@ -121,7 +121,8 @@ ExecutedRun execute_run(const PlannedRun& pr, int threads,
     });
     // The report shows what a reused run would show: the stored summary.
     o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
-    if (pr.scene.tube_probe) o.result.summary["gamma"] = pr.scene.tube_probe->gamma;
+    if (const auto* tube = pr.scene.probe<core::TubeProbeSpec>())
+      o.result.summary["gamma"] = tube->gamma;
     e.record = record_of(pr, o.result, threads, started);
     e.samples = samples_of(o.result);
     e.snapshot = snapshot_of(sim.particles(), o.result.t);

@@ -139,20 +139,20 @@ std::pair<std::string, bool> measured_of(const core::Scene& s, const core::RunRe
   char buf[160];
   double v = std::nan("");
   const char* what = "";
-  if (s.droplet_probe) v = get("gamma"), what = "gamma %.4g N/m";
-  if (s.sessile_probe) v = get("theta_s"), what = "theta_s %.4g deg";
-  if (s.tube_probe) {
+  if (s.probe<core::DropletProbeSpec>()) v = get("gamma"), what = "gamma %.4g N/m";
+  if (s.probe<core::SessileProbeSpec>()) v = get("theta_s"), what = "theta_s %.4g deg";
+  if (s.probe<core::TubeProbeSpec>()) {
     v = get("theta_d"), what = "theta_d %.4g deg";
     if (!std::isfinite(v) && !r.samples.empty())
       v = r.samples.back().get("theta_mean"), what = "theta (last sample, not yet stable) %.4g deg";
   }
-  if (s.droplet_probe && !std::isfinite(v) && !core::is_failure(r.reason))
+  if (s.probe<core::DropletProbeSpec>() && !std::isfinite(v) && !core::is_failure(r.reason))
     return {"gamma not measured (too few bulk particles)", bounded};
   if (std::isfinite(v))
     std::snprintf(buf, sizeof buf, what, v);
   else
     std::snprintf(buf, sizeof buf, "no measurement");
-  if (s.sessile_probe || s.tube_probe)
+  if (s.probe<core::SessileProbeSpec>() || s.probe<core::TubeProbeSpec>())
     if (std::isfinite(v) && (v < 0 || v > 180)) bounded = false;
   return {buf, bounded};
 }

@@ -27,7 +27,7 @@ SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
       throw std::invalid_argument("alpha1: values must be finite and > 0 J");
   if (!base.forces.pair_force)
     throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.droplet_probe)
+  if (!base.probe<core::DropletProbeSpec>())
     throw std::invalid_argument("the scene has no droplet probe (/probes/droplet)");
   if (target_gamma && !(*target_gamma > 0))
     throw std::invalid_argument("target gamma must be > 0 N/m");

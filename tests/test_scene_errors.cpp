@@ -323,7 +323,7 @@ TEST_CASE("apply_override: creates missing intermediate objects", "[scene][overr
   REQUIRE_FALSE(j.contains("probes"));
   dca::core::apply_override(j, "probes.droplet.every=5");
   CHECK(j["probes"]["droplet"]["every"] == 5);
-  CHECK(dca::core::parse_scene(j).droplet_probe->every == 5);
+  CHECK(dca::core::parse_scene(j).probe<dca::core::DropletProbeSpec>()->every == 5);
 }
 
 TEST_CASE("apply_override: rejects malformed assignments", "[scene][overrides]") {

@@ -17,23 +17,9 @@
 
 #include "core/params.hpp"
 #include "core/particles.hpp"
+#include "core/probes/sessile.hpp"
 
 namespace dca::core {
-
-struct SessileProbeSpec {
-  double every, surface_threshold, exclude_layers, fit_height_over_L0;
-  static constexpr std::array<ParamSpec<SessileProbeSpec>, 4> kParams{{
-      {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SessileProbeSpec::every},
-      {"surface_threshold", "-", 0.75, 0.0, 1.0, true, false,
-       "kernel sum below which a liquid particle is on the interface",
-       &SessileProbeSpec::surface_threshold},
-      {"exclude_layers", "L0", 3.0, 0.0, 20.0, false, false,
-       "liquid band above the wall left out of the fit", &SessileProbeSpec::exclude_layers},
-      {"fit_height_over_L0", "L0", 10.0, 1.0, 1000.0, false, false,
-       "height of the fitted interface above the excluded band",
-       &SessileProbeSpec::fit_height_over_L0},
-  }};
-};
 
 struct SessileSide {
   bool ok = false;

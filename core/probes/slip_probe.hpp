@@ -14,19 +14,9 @@
 
 #include "core/params.hpp"
 #include "core/particles.hpp"
+#include "core/probes/slip.hpp"
 
 namespace dca::core {
-
-struct SlipProbeSpec {
-  double every, window_fraction, exclude_layers;
-  static constexpr std::array<ParamSpec<SlipProbeSpec>, 3> kParams{{
-      {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SlipProbeSpec::every},
-      {"window_fraction", "-", 0.5, 0.0, 1.0, true, false,
-       "central part of the layer's length that is fitted", &SlipProbeSpec::window_fraction},
-      {"exclude_layers", "L0", 2.0, 0.0, 100.0, false, false,
-       "liquid this close to a wall is left out of the fit", &SlipProbeSpec::exclude_layers},
-  }};
-};
 
 struct SlipWalls {
   double y_bottom, y_top, u_bottom, u_top;

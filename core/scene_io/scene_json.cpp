@@ -29,8 +29,8 @@ PairLaw parse_law(std::size_t index, const json& own, const std::string& path,
 
 PairForceSpec parse_pair_force(const json& j, const std::string& path) {
   require_object(j, path);
-  const std::size_t law =
-      j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption) : kPairLawOption.default_value();
+  const std::size_t law = j.contains("law") ? enum_at(j["law"], path + "/law", kPairLawOption)
+                                            : kPairLawOption.default_value();
   std::vector<std::string> extra = {"law"};
   for (const auto& s : PairStrengthParams::kParams) extra.emplace_back(s.name);
   PairForceSpec spec;
@@ -62,6 +62,17 @@ InterfacialViscosity parse_interfacial(const json& j, const std::string& path) {
   if (!(iv.layer_zero_over_L0 > iv.layer_full_over_L0))
     throw SceneError(path + "/layer_zero_over_L0", "must exceed layer_full_over_L0");
   return iv;
+}
+
+// "a, b or c" (conjunction "or"), or "a, b, c" (conjunction "").
+std::string listed(const std::vector<std::string>& items, const std::string& conjunction) {
+  std::string out;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (k > 0)
+      out += (k + 1 == items.size() && !conjunction.empty()) ? " " + conjunction + " " : ", ";
+    out += items[k];
+  }
+  return out;
 }
 
 void finish_interfacial(Scene& s) {
@@ -207,26 +218,33 @@ Scene parse_scene(const json& j) {
   }
   if (j.contains("time")) s.time = parse_params<TimeSpec>(j["time"], "/time");
   if (j.contains("probes")) {
-    check_keys(j["probes"], "/probes", {"droplet", "sessile", "slip", "tube"});
-    if (j["probes"].contains("droplet"))
-      s.droplet_probe = parse_params<DropletProbeSpec>(j["probes"]["droplet"], "/probes/droplet");
-    if (j["probes"].contains("sessile"))
-      s.sessile_probe = parse_params<SessileProbeSpec>(j["probes"]["sessile"], "/probes/sessile");
-    if (j["probes"].contains("slip"))
-      s.slip_probe = parse_params<SlipProbeSpec>(j["probes"]["slip"], "/probes/slip");
-    if (j["probes"].contains("tube"))
-      s.tube_probe = parse_params<TubeProbeSpec>(j["probes"]["tube"], "/probes/tube");
-    if (j["probes"].size() > 1)
-      throw SceneError("/probes", "a scene has one probe: droplet, sessile, slip or tube");
+    const json& pj = j["probes"];
+    std::vector<std::string> keys;
+    for_each_probe([&](auto tag) { keys.emplace_back(decltype(tag)::type::kKey); });
+    check_keys(pj, "/probes", keys);
+    for_each_probe([&](auto tag) {
+      using Spec = typename decltype(tag)::type;
+      const std::string key(Spec::kKey);
+      if (pj.contains(key)) s.probe_spec = parse_params<Spec>(pj[key], "/probes/" + key);
+    });
+    if (pj.size() > 1) throw SceneError("/probes", "a scene has one probe: " + listed(keys, "or"));
   }
   if (j.contains("stop")) {
     check_keys(j["stop"], "/stop", {"steady"});
     if (j["stop"].contains("steady"))
       s.steady = parse_params<SteadySpec>(j["stop"]["steady"], "/stop/steady");
-    if (s.steady && !s.droplet_probe && !s.sessile_probe && !s.slip_probe)
-      throw SceneError("/stop/steady",
-                       "needs a probe to watch (/probes/droplet: gamma, /probes/sessile: theta, "
-                       "/probes/slip: slip length)");
+    // Probes with their own stop rule declare no steady signal.
+    std::vector<std::string> watched;
+    bool watches = false;
+    for_each_probe([&](auto tag) {
+      using Spec = typename decltype(tag)::type;
+      if (Spec::kSteadySignal.empty()) return;
+      watched.push_back("/probes/" + std::string(Spec::kKey) + ": " +
+                        std::string(Spec::kSteadySignal));
+      watches = watches || s.probe<Spec>();
+    });
+    if (s.steady && !watches)
+      throw SceneError("/stop/steady", "needs a probe to watch (" + listed(watched, "") + ")");
   }
   if (j.contains("substrate")) {
     const json& sj = j["substrate"];

@@ -77,10 +77,12 @@ json scene_to_json(const Scene& s) {
       st != params_to_json(with_defaults<StabilitySpec>()))
     j["stability"] = st;
   j["time"] = params_to_json(s.time);
-  if (s.droplet_probe) j["probes"]["droplet"] = params_to_json(*s.droplet_probe);
-  if (s.sessile_probe) j["probes"]["sessile"] = params_to_json(*s.sessile_probe);
-  if (s.slip_probe) j["probes"]["slip"] = params_to_json(*s.slip_probe);
-  if (s.tube_probe) j["probes"]["tube"] = params_to_json(*s.tube_probe);
+  if (s.probe_spec)
+    std::visit(
+        [&](const auto& p) {
+          j["probes"][std::string(std::decay_t<decltype(p)>::kKey)] = params_to_json(p);
+        },
+        *s.probe_spec);
   if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
   if (s.substrate) {
     j["substrate"] = params_to_json(*s.substrate);
