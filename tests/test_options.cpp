@@ -85,7 +85,7 @@ TEST_CASE("Options: every listed value of every scene option parses and is writt
       CHECK(at_path(back, o.key) == name);
     }
   }
-  for (const auto& [name, description] : kPhaseOption.values) {
+  for (const auto& [name, value, description] : kPhaseOption.values) {
     json j = tube;
     j["geometry"]["blocks"][3]["phase"] = name;
     CHECK(scene_to_json(parse_scene(j))["geometry"]["blocks"][3]["phase"] == name);

@@ -18,6 +18,18 @@
 namespace dca::core {
 namespace {
 
+// a b - c d, rounded as the run loop rounded it before the probes were
+// classes (results stay bit for bit): GCC contracts a b - c d to an FMA where
+// the target has one (in C++ even with -std=c++20), and which product it
+// fused changed with the code around it.
+inline double mul_sub(double a, double b, double c, double d) {
+#ifdef __FMA__
+  return std::fma(a, b, -(c * d));
+#else
+  return a * b - c * d;
+#endif
+}
+
 template <int Dim>
 class TubeProbe final : public Probe<Dim> {
  public:
@@ -144,8 +156,8 @@ class TubeProbe final : public Probe<Dim> {
       const double tt = c.t - contacts_.back().t, y = get(c);
       st += tt, sy += y, stt += tt * tt, sty += tt * y;
     }
-    const double det = n * stt - st * st;
-    return (n >= 3 && det > 0) ? (n * sty - st * sy) / det : kNan;
+    const double det = mul_sub(n, stt, st, st);
+    return (n >= 3 && det > 0) ? mul_sub(n, sty, st, sy) / det : kNan;
   }
 
   TubeProbeSpec spec_;
