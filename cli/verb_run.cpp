@@ -42,8 +42,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
     auto* tube = scene.probe<dca::core::TubeProbeSpec>();
     if (!tube || !scene.forces.pair_force)
       throw std::invalid_argument("--gamma-from needs a scene with a tube probe and a pair force");
-    tube->gamma =
-        gamma_from_calibration(gamma_from, scene.forces.pair_force->strengths.alpha1);
+    tube->gamma = gamma_from_calibration(gamma_from, scene.forces.pair_force->strengths.alpha1);
   }
   dca::cli::ProgressPrinter pp(!c.quiet);
   dca::core::Simulation<2> sim(scene);
