@@ -60,8 +60,11 @@ if(DCA_SANITIZE)
   add_link_options(-fsanitize=${DCA_SANITIZE})
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # clang does not vectorise the instrumented "omp simd" pair loops and says so
-    # per loop; and it contracts a*b+c to an FMA by default, which GCC in ISO mode
-    # (-std=c++20, the Release build) does not.
+    # per loop; and it contracts a*b+c to an FMA within expressions by default.
+    # (GCC's Release build contracts too, across statements: its ISO-mode
+    # default of -ffp-contract=off holds for C only, not C++, which is why
+    # moving floating-point code can change a result's last bit; see
+    # core/probes/tube.cpp.)
     add_compile_options(-Wno-pass-failed -ffp-contract=off)
   endif()
 endif()
