@@ -22,11 +22,18 @@ std::string minutes(double s) {
   return buf;
 }
 
-studies::StudyProgressFn study_progress(const std::string& name, bool enabled) {
+studies::StudyProgressFn study_progress(const std::string& name, bool enabled,
+                                        const std::string& db) {
   if (!enabled) return {};
   const bool tty = isatty(fileno(stderr));
   auto last = std::make_shared<double>(-1e9);
-  return [name, tty, last](const studies::StudyProgress& p) {
+  auto first = std::make_shared<bool>(true);
+  return [name, db, tty, last, first](const studies::StudyProgress& p) {
+    // The runner reports once before any run: the plan is made.
+    if (*first && !db.empty())
+      std::fprintf(stderr, "[study %s] %zu runs planned, database %s\n", name.c_str(), p.total,
+                   db.c_str());
+    *first = false;
     if (!tty && p.wall_s - *last < 10.0 && p.done < p.total) return;
     *last = p.wall_s;
     std::string running;
@@ -57,6 +64,10 @@ studies::StudyProgressFn study_progress(const std::string& name, bool enabled) {
                  p.eta_s >= 0 ? minutes(p.eta_s).c_str() : "", tty ? "      " : "\n");
     std::fflush(stderr);
   };
+}
+
+void end_progress_line(bool enabled) {
+  if (enabled && isatty(fileno(stderr))) std::fputc('\n', stderr);
 }
 
 std::string point_text(const json& point) {

@@ -13,7 +13,12 @@ namespace dca::cli {
 
 // "42 s", "3.5 min", "2.1 h".
 std::string minutes(double s);
-studies::StudyProgressFn study_progress(const std::string& name, bool enabled);
+// With `db`, first "[study NAME] N runs planned, database DB" (the runner
+// reports once the plan is made, before any run).
+studies::StudyProgressFn study_progress(const std::string& name, bool enabled,
+                                        const std::string& db = "");
+// After a study: ends the live line on a terminal.
+void end_progress_line(bool enabled);
 // A run's point with the last part of each key: "alpha1=0.0002 speed=0.02".
 std::string point_text(const nlohmann::json& point);
 // The quantity a scene's probe measures ("gamma 0.2357 N/m"); empty if none.

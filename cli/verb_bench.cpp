@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -28,6 +29,17 @@ namespace dca::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+struct BenchOptions {
+  std::string scene = "all";  // droplet, tube or all
+  std::vector<double> sizes{1e3, 1e4, 1e5, 1e6};
+  std::vector<unsigned> threads{1, 2};
+  int repeats = 5;
+  double min_time = 0.3;  // seconds of steps per timing
+  std::string precision = "double";
+  int cells_per_radius = 2;
+  std::string out;  // JSON file with the machine and build beside the rows
+};
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -195,6 +207,30 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
   }
   if (c.json_out) std::cout << rows.dump(1) << "\n";
   return 0;
+}
+
+Verb add_bench(CLI::App& app, Common& c) {
+  auto o = std::make_shared<BenchOptions>();
+  auto* bench = app.add_subcommand(
+      "bench", "time whole steps of the engine (droplet, tube) over particle counts and threads");
+  bench->add_option("--scene", o->scene, "droplet, tube or all")->capture_default_str();
+  bench->add_option("--sizes", o->sizes, "target particle counts")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--threads-list", o->threads, "thread counts")
+      ->delimiter(',')
+      ->capture_default_str();
+  bench->add_option("--repeats", o->repeats, "timings per point (the median is reported)")
+      ->capture_default_str();
+  bench->add_option("--min-time", o->min_time, "seconds of steps in one timing")
+      ->capture_default_str();
+  bench->add_option("--precision", o->precision, "pair loops in double or float")
+      ->capture_default_str();
+  bench->add_option("--cells-per-radius", o->cells_per_radius, "neighbour cells per radius (1, 2)")
+      ->capture_default_str();
+  bench->add_option("--out", o->out, "also write the rows, machine and build to this JSON file");
+  add_common(bench, c);
+  return {bench, [o, &c] { return cmd_bench(*o, c); }};
 }
 
 }  // namespace dca::cli

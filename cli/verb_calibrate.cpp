@@ -1,61 +1,30 @@
 // dca calibrate surface-tension: alpha1 -> gamma with the free droplet.
 // dca calibrate contact-angle: alpha2 -> theta_s with the sessile droplet.
-// With --db both run as studies: runs are cached in the store by hash, and the
-// calibration is stored there for later steps (contact-angle reads alpha1 from it).
+// Both run the calibration study's runs (studies/calibration_study.hpp); with
+// --db in the store, so that runs are reused by hash and the calibration is
+// stored for later steps (contact-angle reads alpha1 from it).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/progress.hpp"
+#include "cli/study_display.hpp"
 #include "cli/verbs.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "db/store.hpp"
 #include "studies/calibration_json.hpp"
-#include "studies/contact_angle.hpp"
-#include "studies/study_spec.hpp"
-#include "studies/surface_tension.hpp"
+#include "studies/calibration_study.hpp"
 
 using nlohmann::json;
 
 namespace dca::cli {
 namespace {
 
-// "[run 3/7 alpha1 = 2.85e-4 J] step ..." on stderr for each run of a calibration.
-studies::CalibrationProgress calibration_progress(ProgressPrinter& pp, const char* param) {
-  studies::CalibrationProgress prog;
-  prog.run_started = [&pp, param](std::size_t k, std::size_t n, double a) {
-    pp.done();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "[run %zu/%zu %s = %.3g J] ", k + 1, n, param, a);
-    pp.set_prefix(buf);
-  };
-  prog.run_progress = std::ref(pp);
-  return prog;
-}
-
 double num(const json& v) {
   return v.is_number() ? v.get<double>() : NAN;
-}
-
-// The --set overrides as a spec's "set" object (values read as JSON when they parse).
-json sets_object(const std::vector<std::string>& sets) {
-  json o = json::object();
-  for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("--set '" + s + "' is not of the form key.path=value");
-    json v;
-    try {
-      v = json::parse(s.substr(eq + 1));
-    } catch (const json::exception&) {
-      v = s.substr(eq + 1);
-    }
-    o[s.substr(0, eq)] = v;
-  }
-  return o;
 }
 
 void write_out(const std::string& out, const json& j, bool csv_gamma) {
@@ -136,45 +105,51 @@ void print_theta(const json& j, double L0) {
   std::printf("total wall time %.1f s\n", num(j["wall_s"]));
 }
 
-// Runs a calibration study spec against the store; returns its calibration JSON.
-json calibration_via_store(const json& spec_json, const std::string& db_path, const Common& c) {
-  const auto spec = studies::parse_study_spec(spec_json, "", "dca calibrate");
-  Common quiet_json = c;
-  quiet_json.json_out = true;
-  const json rep = run_study_spec(spec, db_path, false, 0, quiet_json, false);
-  if (rep.contains("calibration_error"))
-    throw std::runtime_error(rep["calibration_error"].get<std::string>());
-  json cal = rep["calibration"];
-  cal["db"] = db_path;
-  cal["calibration_id"] = rep["calibration_id"];
-  cal["study"] = {{"reused", rep["reused"]}, {"ran", rep["ran"]}, {"failed", rep["failed"]}};
-  return cal;
+double alpha1_from_calibration(const std::string& path) {
+  return studies::alpha1_from_calibration(core::read_json_file(path), "'" + path + "'");
 }
 
-}  // namespace
+struct CalibrateArgs {
+  std::string scene, out, db, alpha1_from;
+  bool quick = false;
+  std::vector<double> values;  // alpha1 or alpha2
+  std::vector<std::string> sets;
+  std::optional<double> alpha1, target;
+};
 
-int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha1,
-                        const std::vector<std::string>& sets, std::optional<double> target,
-                        const std::string& out, const std::string& db_path, const Common& c) {
-  if (alpha1.empty()) alpha1 = studies::paper_alpha1_values();
+// The scene file: --scene, or the default (quick) one of the calibration.
+std::string scene_file(const CalibrateArgs& a, const char* full, const char* quick) {
+  if (a.scene.empty())
+    return std::string(DCA_SOURCE_DIR) + "/scenes/" + (a.quick ? quick : full) + ".json";
+  if (a.quick) throw std::invalid_argument("--quick and --scene exclude each other");
+  return a.scene;
+}
+
+// Runs the request against the store of --db (as a study), or without one.
+json calibrate(const studies::CalibrationRequest& req, const CalibrateArgs& a, const Common& c) {
+  const auto progress = study_progress(studies::to_string(req.type), !c.quiet, a.db);
   json j;
-  if (!db_path.empty()) {
-    json spec = {{"name", "surface_tension"},
-                 {"type", "surface_tension"},
-                 {"scene", scene_path},
-                 {"set", sets_object(sets)},
-                 {"vary", {{{"param", "alpha1"}, {"values", alpha1}}}}};
-    if (target) spec["target"] = *target;
-    j = calibration_via_store(spec, db_path, c);
+  if (a.db.empty()) {
+    j = studies::run_calibration(req, nullptr, progress);
   } else {
-    core::Scene scene = core::load_scene(scene_path, sets);
-    if (c.threads) scene.threads = c.threads;
-    ProgressPrinter pp(!c.quiet);
-    const auto prog = calibration_progress(pp, "alpha1");
-    j = studies::to_json(studies::calibrate_surface_tension(scene, alpha1, target, prog));
-    pp.done();
+    db::Store store = open_store(a.db);
+    j = studies::run_calibration(req, &store, progress);
+    j["db"] = a.db;
   }
-  write_out(out, j, true);
+  end_progress_line(!c.quiet);
+  return j;
+}
+
+int cmd_calibrate_gamma(const CalibrateArgs& a, const Common& c) {
+  studies::CalibrationRequest req;
+  req.type = studies::StudyType::surface_tension;
+  req.scene_path = scene_file(a, "free_droplet", "free_droplet_quick");
+  req.sets = a.sets;
+  req.values = a.values;
+  req.target = a.target;
+  req.threads = static_cast<int>(c.threads);
+  const json j = calibrate(req, a, c);
+  write_out(a.out, j, true);
   if (c.json_out)
     std::cout << j.dump(2) << "\n";
   else
@@ -182,70 +157,101 @@ int cmd_calibrate_gamma(const std::string& scene_path, std::vector<double> alpha
   return 0;
 }
 
-double alpha1_from_calibration(const std::string& path) {
-  return studies::alpha1_from_calibration(core::read_json_file(path), "'" + path + "'");
-}
-
-double gamma_from_calibration(const std::string& path, double alpha1) {
-  return studies::gamma_from_calibration(core::read_json_file(path), alpha1, "'" + path + "'");
-}
-
-int cmd_calibrate_theta(const std::string& scene_path, std::vector<double> alpha2,
-                        std::optional<double> alpha1, const std::string& alpha1_from,
-                        const std::vector<std::string>& sets, std::optional<double> target,
-                        const std::string& out, const std::string& db_path, const Common& c) {
-  core::Scene scene = core::load_scene(scene_path, sets);
-  if (c.threads) scene.threads = c.threads;
-  if (!scene.forces.pair_force) throw std::invalid_argument("the scene has no pair_force");
-  if (!alpha1_from.empty()) alpha1 = alpha1_from_calibration(alpha1_from);
-  json j;
-  if (!db_path.empty()) {
-    json set = sets_object(sets);
-    json spec = {{"name", "contact_angle"}, {"type", "contact_angle"}, {"scene", scene_path}};
-    if (alpha1) {
-      set["forces.pair_force.alpha1"] = *alpha1;
-    } else {
-      // The store's surface-tension calibration, when it has one with a target.
-      db::Store store(db_path);
-      const auto cal = store.latest_calibration("surface_tension");
-      const json r = cal ? json::parse(cal->result_json, nullptr, false) : json();
-      if (r.is_object() && r.contains("target_gamma")) {
-        spec["use_calibrations"] = {"alpha1"};
-        if (!c.quiet)
-          std::fprintf(stderr, "dca: alpha1 from the store's surface-tension calibration %lld\n",
-                       static_cast<long long>(cal->id));
-      } else if (!c.quiet) {
-        std::fprintf(stderr,
-                     "dca: the store holds no surface-tension calibration with a target; alpha1 "
-                     "= %g J from the scene\n",
-                     scene.forces.pair_force->strengths.alpha1);
-      }
-    }
-    spec["set"] = set;
-    if (alpha2.empty())
-      spec["vary"] = {{{"param", "alpha2"},
-                       {"values", studies::default_alpha2_fractions()},
-                       {"times", "alpha1"}}};
+int cmd_calibrate_theta(const CalibrateArgs& a, const Common& c) {
+  if (a.alpha1 && !a.alpha1_from.empty())
+    throw std::invalid_argument("--alpha1 and --alpha1-from exclude each other");
+  studies::CalibrationRequest req;
+  req.type = studies::StudyType::contact_angle;
+  req.scene_path = scene_file(a, "sessile_droplet", "sessile_droplet_quick");
+  req.sets = a.sets;
+  req.values = a.values;
+  req.alpha1 = a.alpha1;
+  req.target = a.target;
+  req.threads = static_cast<int>(c.threads);
+  const core::Scene scene = studies::calibration_scene(req);
+  if (!a.alpha1_from.empty()) req.alpha1 = alpha1_from_calibration(a.alpha1_from);
+  if (!a.db.empty() && !req.alpha1 && !c.quiet) {
+    db::Store store = open_store(a.db);
+    if (const auto cal = studies::alpha1_calibration(store))
+      std::fprintf(stderr, "dca: alpha1 from the store's surface-tension calibration %lld\n",
+                   static_cast<long long>(cal->id));
     else
-      spec["vary"] = {{{"param", "alpha2"}, {"values", alpha2}}};
-    if (target) spec["target"] = *target;
-    j = calibration_via_store(spec, db_path, c);
-  } else {
-    if (alpha1) scene.forces.pair_force->strengths.alpha1 = *alpha1;
-    const double a1 = scene.forces.pair_force->strengths.alpha1;
-    if (alpha2.empty())
-      for (double f : studies::default_alpha2_fractions()) alpha2.push_back(f * a1);
-    ProgressPrinter pp(!c.quiet);
-    const auto prog = calibration_progress(pp, "alpha2");
-    j = studies::to_json(studies::calibrate_contact_angle(scene, alpha2, target, prog));
-    pp.done();
+      std::fprintf(stderr,
+                   "dca: the store holds no surface-tension calibration with a target; alpha1 "
+                   "= %g J from the scene\n",
+                   scene.forces.pair_force->strengths.alpha1);
   }
-  write_out(out, j, false);
+  const json j = calibrate(req, a, c);
+  write_out(a.out, j, false);
   if (c.json_out)
     std::cout << j.dump(2) << "\n";
   else
     print_theta(j, scene.resolution.L0);
   return 0;
+}
+
+void add_surface_tension(CLI::App* cal, CalibrateArgs& a, Common& c) {
+  auto* st = cal->add_subcommand("surface-tension",
+                                 "alpha1 -> gamma with the free droplet (Young-Laplace)");
+  st->add_option("--scene", a.scene, "free-droplet scene (default scenes/free_droplet.json)")
+      ->check(CLI::ExistingFile);
+  st->add_flag("--quick", a.quick,
+               "coarser droplet (30 x 30 particles, scenes/free_droplet_quick.json)");
+  st->add_option("--alpha1", a.values,
+                 "alpha1 values in J (default: the paper's 7 from 2e-5 to 5.5e-4)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  st->add_option("--target-gamma", a.target, "report the alpha1 that gives this gamma (N/m)")
+      ->check(CLI::PositiveNumber);
+  st->add_option("--set", a.sets, "override a scene value: key.path=value (repeatable)");
+  st->add_option("--out", a.out, "also write the points and fit to this file (.csv or .json)");
+  st->add_option("--db", a.db,
+                 "run as a study in this SQLite store: reuse stored runs, store runs and the "
+                 "calibration");
+  add_common(st, c);
+}
+
+void add_contact_angle(CLI::App* cal, CalibrateArgs& a, Common& c) {
+  auto* ca = cal->add_subcommand("contact-angle",
+                                 "alpha2 -> static contact angle with the sessile droplet");
+  ca->add_option("--scene", a.scene, "sessile-droplet scene (default scenes/sessile_droplet.json)")
+      ->check(CLI::ExistingFile);
+  ca->add_flag("--quick", a.quick, "small droplet (scenes/sessile_droplet_quick.json)");
+  ca->add_option("--alpha2", a.values, "alpha2 values in J (default 0.3 ... 0.9 of alpha1)")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
+  ca->add_option("--alpha1", a.alpha1, "alpha1 in J (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  ca->add_option("--alpha1-from", a.alpha1_from,
+                 "take alpha1 from a surface-tension calibration's --out JSON")
+      ->check(CLI::ExistingFile);
+  ca->add_option("--target-theta", a.target, "report the alpha2 that gives this angle (deg)")
+      ->check(CLI::Range(0.0, 180.0));
+  ca->add_option("--set", a.sets, "override a scene value: key.path=value (repeatable)");
+  ca->add_option("--out", a.out, "also write the points and fit to this JSON file");
+  ca->add_option("--db", a.db,
+                 "run as a study in this SQLite store; without --alpha1/--alpha1-from, alpha1 "
+                 "comes from the store's surface-tension calibration");
+  add_common(ca, c);
+}
+
+}  // namespace
+
+double gamma_from_calibration(const std::string& path, double alpha1) {
+  return studies::gamma_from_calibration(core::read_json_file(path), alpha1, "'" + path + "'");
+}
+
+Verb add_calibrate(CLI::App& app, Common& c) {
+  auto* cal =
+      app.add_subcommand("calibrate", "calibrate a force parameter against a measured property");
+  cal->require_subcommand(1);
+  auto st = std::make_shared<CalibrateArgs>(), ca = std::make_shared<CalibrateArgs>();
+  add_surface_tension(cal, *st, c);
+  add_contact_angle(cal, *ca, c);
+  return {cal, [cal, st, ca, &c] {
+            return cal->got_subcommand("surface-tension") ? cmd_calibrate_gamma(*st, c)
+                                                          : cmd_calibrate_theta(*ca, c);
+          }};
 }
 
 }  // namespace dca::cli

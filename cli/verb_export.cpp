@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/verbs.hpp"
@@ -11,6 +12,11 @@
 using nlohmann::json;
 
 namespace dca::cli {
+namespace {
+
+struct ExportArgs {
+  std::string db, table = "samples", format = "csv", study, out;
+};
 
 int cmd_export(const std::string& db_path, const std::string& table, const std::string& format,
                const std::string& study, const std::string& out, const Common&) {
@@ -82,6 +88,21 @@ int cmd_export(const std::string& db_path, const std::string& table, const std::
     os << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+Verb add_export(CLI::App& app, Common& c) {
+  auto a = std::make_shared<ExportArgs>();
+  auto* exp = app.add_subcommand("export", "write a table of the store as CSV or JSON");
+  exp->add_option("--db", a->db, "SQLite store")->required();
+  exp->add_option("--table", a->table, "studies, runs, study_runs, samples, calibrations or fits")
+      ->capture_default_str();
+  exp->add_option("--format", a->format, "csv or json")->capture_default_str();
+  exp->add_option("--study", a->study, "only the rows of this study (by name)");
+  exp->add_option("--out", a->out, "write to this file instead of stdout");
+  add_common(exp, c);
+  return {exp, [a, &c] { return cmd_export(a->db, a->table, a->format, a->study, a->out, c); }};
 }
 
 }  // namespace dca::cli

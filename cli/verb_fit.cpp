@@ -1,12 +1,10 @@
-// dca fit: power laws of the stored tube runs. dca correlations: the empirical
-// dynamic-angle correlations at a static angle over a Ca range.
-#include <cmath>
+// dca fit: power laws of the stored tube runs (studies/tube_fits.hpp).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "calibration/correlations.hpp"
 #include "cli/verbs.hpp"
 #include "db/store.hpp"
 #include "studies/tube_fits.hpp"
@@ -14,6 +12,13 @@
 using nlohmann::json;
 
 namespace dca::cli {
+namespace {
+
+struct FitArgs {
+  std::string db, study, form = "plain", space = "linear";
+  std::optional<double> eta_star, theta_s_adv, theta_s_rec;
+  double ca_min = 1e-4, huber = 0, sigma_floor = 0.8;
+};
 
 int cmd_fit(const FitArgs& a, const Common& c) {
   if (!std::filesystem::exists(a.db))
@@ -76,44 +81,36 @@ int cmd_fit(const FitArgs& a, const Common& c) {
   return 0;
 }
 
-int cmd_correlations(double theta_s, const std::string& range, int points, double cox_ln,
-                     const Common& c) {
-  if (!(theta_s > 0 && theta_s < 180))
-    throw std::invalid_argument("--theta-s: allowed (0, 180) degrees");
-  const auto colon = range.find(':');
-  double lo = 0, hi = 0;
-  try {
-    if (colon == std::string::npos) throw std::invalid_argument("");
-    lo = std::stod(range.substr(0, colon));
-    hi = std::stod(range.substr(colon + 1));
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--ca: '" + range + "' is not LO:HI (e.g. 1e-5:1e-1)");
-  }
-  if (!(lo > 0 && hi > lo && std::isfinite(hi)))
-    throw std::invalid_argument("--ca: need 0 < LO < HI");
-  if (points < 2 || points > 10000) throw std::invalid_argument("--points: allowed [2, 10000]");
-  auto deg = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  json rows = json::array();
-  if (!c.json_out)
-    std::printf(
-        "theta_d (deg) for theta_s = %g deg, advancing; Cox-Voinov with ln(L/Ls) = %g\n"
-        "%10s %8s %8s %14s %10s\n",
-        theta_s, cox_ln, "Ca", "jiang", "bracke", "seebergh_berg", "cox_voinov");
-  for (int k = 0; k < points; ++k) {
-    const double ca = lo * std::pow(hi / lo, k / double(points - 1));
-    const double j = calibration::jiang_1979(ca, theta_s),
-                 b = calibration::bracke_1989(ca, theta_s),
-                 s = calibration::seebergh_berg_1992(ca, theta_s),
-                 v = calibration::cox_voinov(ca, theta_s, cox_ln);
-    rows.push_back({{"ca", ca},
-                    {"jiang", deg(j)},
-                    {"bracke", deg(b)},
-                    {"seebergh_berg", deg(s)},
-                    {"cox_voinov", deg(v)}});
-    if (!c.json_out) std::printf("%10.3g %8.2f %8.2f %14.2f %10.2f\n", ca, j, b, s, v);
-  }
-  if (c.json_out) std::cout << rows.dump(2) << "\n";
-  return 0;
+}  // namespace
+
+Verb add_fit(CLI::App& app, Common& c) {
+  auto a = std::make_shared<FitArgs>();
+  auto* fit = app.add_subcommand(
+      "fit",
+      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta* and direction");
+  fit->add_option("--db", a->db, "SQLite store")->required();
+  fit->add_option("--study", a->study, "only this study's runs (by name; default: all tube runs)");
+  fit->add_option("--eta-star", a->eta_star, "only runs at this eta* (Pa s)");
+  fit->add_option("--theta-s-adv", a->theta_s_adv,
+                  "quasi-static advancing angle, deg (default: the slowest advancing run)");
+  fit->add_option("--theta-s-rec", a->theta_s_rec,
+                  "quasi-static receding angle, deg (default: the slowest receding run)");
+  fit->add_option("--form", a->form, "plain or normalised (divided by 1 + cos theta_s)")
+      ->capture_default_str();
+  fit->add_option("--space", a->space,
+                  "linear (weighted by the angles' standard errors) or log (log-log)")
+      ->capture_default_str();
+  fit->add_option("--ca-min", a->ca_min,
+                  "leave out runs below this Ca (rate-independent; the paper: 1e-4)")
+      ->capture_default_str();
+  fit->add_option("--sigma-floor", a->sigma_floor,
+                  "deg added in quadrature to each run's theta_d standard error (run-to-run "
+                  "scatter: README, cut-off ties)")
+      ->capture_default_str();
+  fit->add_option("--huber", a->huber, "Huber loss scale in residual units (0 = least squares)")
+      ->capture_default_str();
+  add_common(fit, c);
+  return {fit, [a, &c] { return cmd_fit(*a, c); }};
 }
 
 }  // namespace dca::cli

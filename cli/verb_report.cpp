@@ -30,6 +30,10 @@ using nlohmann::json;
 namespace dca::cli {
 namespace {
 
+struct ReportArgs {
+  std::string db, out = "report";
+};
+
 // The normalised left side x = (cos theta_s - cos theta_d) / (1 + cos theta_s)
 // of a correlation's angle: Jiang, Bracke and Seebergh-Berg are functions of
 // Ca alone in this form, so one curve serves every theta_s.
@@ -114,6 +118,16 @@ int cmd_report(const std::string& db_path, const std::string& out_dir, const Com
   std::vector<std::string> args{python(), sc, "--db", db_path, "--out", out_dir, "--data", data};
   if (c.quiet) args.push_back("--quiet");  // the script prints the summary line
   return run_process(args);
+}
+
+Verb add_report(CLI::App& app, Common& c) {
+  auto a = std::make_shared<ReportArgs>();
+  auto* rep = app.add_subcommand(
+      "report", "figures and tables of a store as a static HTML page (matplotlib)");
+  rep->add_option("--db", a->db, "SQLite store")->required();
+  rep->add_option("--out", a->out, "folder for index.html and figures/")->capture_default_str();
+  add_common(rep, c);
+  return {rep, [a, &c] { return cmd_report(a->db, a->out, c); }};
 }
 
 }  // namespace dca::cli

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/progress.hpp"
@@ -30,8 +31,6 @@ void write_samples_csv(const std::string& path, const dca::core::RunResult& r) {
     f << '\n';
   }
 }
-
-}  // namespace
 
 int cmd_run(const std::string& path, const std::vector<std::string>& sets,
             const std::string& samples_csv, const std::string& gamma_from, const Common& c) {
@@ -76,6 +75,27 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
     }
   }
   return dca::core::is_failure(r.reason) ? 2 : 0;
+}
+
+struct RunArgs {
+  std::string scene, samples_csv, gamma_from;
+  std::vector<std::string> sets;
+};
+
+}  // namespace
+
+Verb add_run(CLI::App& app, Common& c) {
+  auto a = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand("run", "run one scene and print its measured quantities");
+  run->add_option("scene", a->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  run->add_option("--set", a->sets, "override a scene value: key.path=value (repeatable)");
+  run->add_option("--samples", a->samples_csv, "write every probe sample to this CSV file");
+  run->add_option("--gamma-from", a->gamma_from,
+                  "tube probe: gamma for Ca from a surface-tension calibration's --out JSON, "
+                  "interpolated at the scene's alpha1")
+      ->check(CLI::ExistingFile);
+  add_common(run, c);
+  return {run, [a, &c] { return cmd_run(a->scene, a->sets, a->samples_csv, a->gamma_from, c); }};
 }
 
 }  // namespace dca::cli

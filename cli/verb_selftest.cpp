@@ -3,6 +3,7 @@
 // expectation.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/verbs.hpp"
@@ -11,6 +12,14 @@
 using nlohmann::json;
 
 namespace dca::cli {
+namespace {
+
+struct SelftestArgs {
+  bool hard = false, list = false, quick = false;
+  std::vector<std::string> cases;
+  double time_scale = 1.0;
+  std::string scenes_dir;
+};
 
 int cmd_selftest(const SelftestArgs& a, const Common& c) {
   if (!a.hard && !a.list)
@@ -62,6 +71,25 @@ int cmd_selftest(const SelftestArgs& a, const Common& c) {
                 outcomes.size());
   }
   return failed ? 2 : 0;
+}
+
+}  // namespace
+
+Verb add_selftest(CLI::App& app, Common& c) {
+  auto a = std::make_shared<SelftestArgs>();
+  auto* self = app.add_subcommand(
+      "selftest", "the hard-case stability suite: edge-of-range scenes held to expectations");
+  self->add_flag("--hard", a->hard, "run the stability suite (short time limits, a few minutes)");
+  self->add_flag("--list", a->list, "list the cases and their expectations");
+  self->add_flag("--quick", a->quick,
+                 "only the cases marked quick (seconds each; what ctest runs)");
+  self->add_option("--case", a->cases, "run only these cases (repeatable)");
+  self->add_option("--time-scale", a->time_scale, "multiply each case's simulated time")
+      ->capture_default_str();
+  self->add_option("--scenes", a->scenes_dir, "folder of the scene files (default: the source's)")
+      ->check(CLI::ExistingDirectory);
+  add_common(self, c);
+  return {self, [a, &c] { return cmd_selftest(*a, c); }};
 }
 
 }  // namespace dca::cli

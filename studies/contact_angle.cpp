@@ -1,49 +1,16 @@
 #include "studies/contact_angle.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include "core/simulation.hpp"
-
 namespace dca::studies {
 
 std::vector<double> default_alpha2_fractions() {
   return {0.3, 0.45, 0.6, 0.7, 0.8, 0.9};
-}
-
-ContactAngleResult calibrate_contact_angle(const core::Scene& base,
-                                           const std::vector<double>& alpha2,
-                                           std::optional<double> target_theta_deg,
-                                           const CalibrationProgress& progress) {
-  if (alpha2.empty()) throw std::invalid_argument("alpha2: the list is empty");
-  for (double a : alpha2)
-    if (!(a >= 0) || !std::isfinite(a))
-      throw std::invalid_argument("alpha2: values must be finite and >= 0 J");
-  if (!base.forces.pair_force)
-    throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.sessile_probe)
-    throw std::invalid_argument("the scene has no sessile probe (/probes/sessile)");
-  if (target_theta_deg && !(*target_theta_deg > 0 && *target_theta_deg < 180))
-    throw std::invalid_argument("target theta must be in (0, 180) degrees");
-
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<ContactAnglePoint> points;
-  for (std::size_t k = 0; k < alpha2.size(); ++k) {
-    if (progress.run_started) progress.run_started(k, alpha2.size(), alpha2[k]);
-    core::Scene s = base;
-    s.forces.pair_force->strengths.alpha2 = alpha2[k];
-    core::Simulation<2> sim(s);
-    points.push_back(contact_angle_point(alpha2[k], sim.run(progress.run_progress)));
-  }
-  ContactAngleResult res = fit_contact_angle(base.name, base.forces.pair_force->strengths.alpha1,
-                                             std::move(points), target_theta_deg);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return res;
 }
 
 ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r) {

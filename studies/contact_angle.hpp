@@ -34,10 +34,11 @@ struct ContactAngleResult {
   double wall_s = 0;
 };
 
+// Runs the calibration without a store, as calibrate_surface_tension does.
 ContactAngleResult calibrate_contact_angle(const core::Scene& base,
                                            const std::vector<double>& alpha2,
                                            std::optional<double> target_theta_deg,
-                                           const CalibrationProgress& progress = {});
+                                           const StudyProgressFn& progress = {});
 
 ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r);
 ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,

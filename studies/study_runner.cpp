@@ -14,60 +14,11 @@
 
 #include "core/errors.hpp"
 #include "core/version.hpp"
-#include "studies/calibration_json.hpp"
+#include "studies/calibration_study.hpp"
 
 using nlohmann::json;
 
 namespace dca::studies {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-void finish_calibration(const Plan& plan, db::Store& store, StudyReport& rep) {
-  const auto& spec = plan.spec;
-  std::vector<std::int64_t> ids;
-  try {
-    if (spec.type == StudyType::surface_tension) {
-      std::vector<SurfaceTensionPoint> pts;
-      for (std::size_t k = 0; k < plan.runs.size(); ++k) {
-        if (rep.outcomes[k].run_id == 0) continue;
-        ids.push_back(rep.outcomes[k].run_id);
-        pts.push_back(surface_tension_point(plan.runs[k].scene.forces.pair_force->strengths.alpha1,
-                                            rep.outcomes[k].result));
-      }
-      auto res = fit_surface_tension(plan.runs.front().scene.name, std::move(pts), spec.target);
-      res.wall_s = rep.wall_s;
-      rep.calibration = to_json(res);
-    } else {
-      std::vector<ContactAnglePoint> pts;
-      for (std::size_t k = 0; k < plan.runs.size(); ++k) {
-        if (rep.outcomes[k].run_id == 0) continue;
-        ids.push_back(rep.outcomes[k].run_id);
-        pts.push_back(contact_angle_point(plan.runs[k].scene.forces.pair_force->strengths.alpha2,
-                                          rep.outcomes[k].result));
-      }
-      const auto& s0 = plan.runs.front().scene;
-      auto res = fit_contact_angle(s0.name, s0.forces.pair_force->strengths.alpha1, std::move(pts),
-                                   spec.target);
-      res.wall_s = rep.wall_s;
-      rep.calibration = to_json(res);
-    }
-  } catch (const std::exception& e) {
-    rep.calibration_error = e.what();
-    return;
-  }
-  rep.calibration["study"] = spec.name;
-  rep.calibration["model"] = model_of(plan.runs.front().scene);
-  db::ResultRecord r;
-  r.study_id = rep.study_id;
-  r.kind = to_string(spec.type);
-  r.result_json = rep.calibration.dump();
-  r.run_ids = ids;
-  rep.calibration_id = store.store_calibration(r);
-}
-
-}  // namespace
-
 std::size_t particle_count(const core::Scene& s) {
   std::size_t n = 0;
   for (const auto& b : s.blocks)
@@ -156,15 +107,15 @@ double estimate_eta(const std::vector<RunningRun>& running, std::size_t queued, 
   return std::max(work / std::max(jobs, 1), longest);
 }
 
-StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt) {
-  const auto t0 = Clock::now();
-  StudyReport rep;
-  rep.name = plan.spec.name;
-  rep.planned = plan.runs.size();
-  rep.outcomes.resize(plan.runs.size());
-  rep.study_id = store.ensure_study(plan.spec.name, to_string(plan.spec.type),
-                                    plan.spec.source.dump(), plan.spec_hash);
+namespace {
 
+using Clock = std::chrono::steady_clock;
+// Takes a run that ended (here or on a worker rank): stores and counts it.
+using FinishFn = std::function<void(std::size_t, ExecutedRun&&)>;
+
+// The runs the store already holds are reused (and linked to this study);
+// returns the plan indices left to run.
+std::vector<std::size_t> reuse_stored(const Plan& plan, db::Store& store, StudyReport& rep) {
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     if (auto rec = store.find_run(plan.runs[k].hash)) {
@@ -172,6 +123,7 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       o.status = RunStatus::reused;
       o.run_id = rec->id;
       o.result = result_from_record(*rec);
+      o.recorded = true;
       store.link_run(rep.study_id, rec->id, plan.runs[k].point.dump());
       ++rep.reused;
       if (rec->git_hash != core::git_hash()) ++rep.reused_other_build;
@@ -179,137 +131,204 @@ StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt)
       todo.push_back(k);
     }
   }
+  return todo;
+}
+
+// A study's progress state and the callback it feeds: which runs are running
+// and how far, how long the finished ones took (for the ETA). The caller
+// holds one mutex around every call.
+class ProgressTracker {
+ public:
+  ProgressTracker(const RunOptions& opt, const StudyReport& rep, Clock::time_point t0)
+      : opt_(opt), rep_(rep), t0_(t0) {
+    prog_.total = rep.planned;
+    prog_.done = prog_.reused = rep.reused;
+  }
+  void started(std::size_t k) {
+    running_[k] = 0;
+    started_[k] = Clock::now();
+  }
+  void advanced(std::size_t k, double fraction) { running_[k] = fraction; }
+  void finished(std::size_t k, const RunOutcome& o) {
+    running_.erase(k);
+    ++prog_.done;
+    if (o.status == RunStatus::ran) ++prog_.ran;
+    if (o.status == RunStatus::failed) ++prog_.failed;
+    ran_wall_ += o.result.wall_s;
+    ++ran_count_;
+  }
+  // A distributed study: the workers' runs replace the running set.
+  void workers(const std::vector<WorkerState>& w) {
+    prog_.workers = w;
+    running_.clear();
+    for (const auto& x : w)
+      if (x.run >= 0) running_[static_cast<std::size_t>(x.run)] = x.fraction;
+  }
+  // At most once per progress interval unless forced.
+  void report(bool force) {
+    if (!opt_.progress) return;
+    const auto now = Clock::now();
+    if (!force &&
+        std::chrono::duration<double>(now - last_report_).count() < opt_.progress_interval_s)
+      return;
+    last_report_ = now;
+    prog_.running.clear();
+    for (const auto& [k, f] : running_) prog_.running.push_back({k, f});
+    prog_.wall_s = std::chrono::duration<double>(now - t0_).count();
+    const std::size_t left = prog_.total - prog_.done;
+    for (auto it = started_.begin(); it != started_.end();)
+      it = running_.count(it->first) ? std::next(it) : started_.erase(it);
+    // A run on a worker rank is timed from when its state first showed it.
+    std::vector<RunningRun> now_running;
+    for (const auto& [k, f] : running_) {
+      const auto st = started_.try_emplace(k, now).first->second;
+      now_running.push_back({f, std::chrono::duration<double>(now - st).count()});
+    }
+    const std::size_t queued = left > running_.size() ? left - running_.size() : 0;
+    prog_.eta_s = estimate_eta(now_running, queued,
+                               ran_count_ > 0 ? ran_wall_ / static_cast<double>(ran_count_) : -1,
+                               rep_.parallel.jobs);
+    opt_.progress(prog_);
+  }
+
+ private:
+  const RunOptions& opt_;
+  const StudyReport& rep_;
+  Clock::time_point t0_;
+  StudyProgress prog_;
+  std::map<std::size_t, double> running_;
+  std::map<std::size_t, Clock::time_point> started_;  // when each running run was first seen
+  double ran_wall_ = 0;
+  std::size_t ran_count_ = 0;
+  Clock::time_point last_report_ = Clock::now() - std::chrono::hours(1);
+};
+
+// The runs `todo` in this process, rep.parallel.jobs at a time.
+void run_here(const Plan& plan, const std::vector<std::size_t>& todo, const StudyReport& rep,
+              std::mutex& mu, ProgressTracker& progress, const FinishFn& finish) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t slot = next.fetch_add(1);
+      if (slot >= todo.size() || stop) return;
+      const std::size_t k = todo[slot];
+      try {
+        const double t_end = std::max(expected_sim_time(plan.runs[k].scene), 1e-300);
+        {
+          std::lock_guard<std::mutex> lk(mu);
+          progress.started(k);
+          progress.report(false);
+        }
+        ExecutedRun e = execute_run(plan.runs[k], rep.parallel.threads, [&](double t) {
+          std::lock_guard<std::mutex> lk(mu);
+          progress.advanced(k, t / t_end);
+          progress.report(false);
+        });
+        finish(k, std::move(e));
+      } catch (...) {
+        // The store failed: stop the study, whatever the run did.
+        std::lock_guard<std::mutex> lk(mu);
+        if (!fatal) fatal = std::current_exception();
+        stop = true;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
+  } catch (...) {
+    // No more threads could start: those started and this one do the work.
+  }
+  worker();
+  for (auto& t : pool) t.join();
+  if (fatal) std::rethrow_exception(fatal);
+}
+
+// The runs `todo` on the MPI worker ranks, handed out as they free up.
+void run_remote(const Plan& plan, const std::vector<std::size_t>& todo, const RunOptions& opt,
+                StudyReport& rep, std::mutex& mu, ProgressTracker& progress,
+                const FinishFn& finish) {
+  rep.parallel.jobs = opt.remote->workers();
+  rep.parallel.threads = opt.threads > 0 ? opt.threads : opt.remote->default_threads();
+  rep.parallel.how = todo.empty() ? "nothing to run: every planned run is stored"
+                                  : std::to_string(rep.parallel.jobs) + " MPI worker rank(s), " +
+                                        std::to_string(rep.parallel.threads) +
+                                        " thread(s) per run, runs handed out as workers free up";
+  opt.remote->run_all(plan, todo, rep.parallel.threads, finish,
+                      [&](const std::vector<WorkerState>& w) {
+                        std::lock_guard<std::mutex> lk(mu);
+                        rep.workers = w;
+                        progress.workers(w);
+                        progress.report(false);
+                      });
+}
+
+// Both run_plan and run_plan_unstored: `store` null keeps nothing.
+StudyReport run_plan_in(const Plan& plan, db::Store* store, const RunOptions& opt) {
+  const auto t0 = Clock::now();
+  StudyReport rep;
+  rep.name = plan.spec.name;
+  rep.planned = plan.runs.size();
+  rep.outcomes.resize(plan.runs.size());
+  std::vector<std::size_t> todo;
+  if (store) {
+    rep.study_id = store->ensure_study(plan.spec.name, to_string(plan.spec.type),
+                                       plan.spec.source.dump(), plan.spec_hash);
+    todo = reuse_stored(plan, *store, rep);
+  } else {
+    for (std::size_t k = 0; k < plan.runs.size(); ++k) todo.push_back(k);
+  }
   const int cores = opt.cores > 0 ? opt.cores : default_cores();
   std::size_t particles = 0;
   for (auto k : todo) particles = std::max(particles, particle_count(plan.runs[k].scene));
   rep.parallel = choose_parallelism(todo.size(), cores, opt.jobs, opt.threads, particles);
 
-  std::mutex mu;  // guards the store, the report and the progress state
-  StudyProgress prog;
-  prog.total = rep.planned;
-  prog.done = prog.reused = rep.reused;
-  std::map<std::size_t, double> running;
-  std::map<std::size_t, Clock::time_point> started;  // when each running run was first seen
-  double ran_wall = 0;
-  std::size_t ran_count = 0;
-  auto last_report = Clock::now() - std::chrono::hours(1);
-  // Called with mu held.
-  auto report = [&](bool force) {
-    if (!opt.progress) return;
-    const auto now = Clock::now();
-    if (!force &&
-        std::chrono::duration<double>(now - last_report).count() < opt.progress_interval_s)
-      return;
-    last_report = now;
-    prog.running.clear();
-    for (const auto& [k, f] : running) prog.running.push_back({k, f});
-    prog.wall_s = std::chrono::duration<double>(now - t0).count();
-    const std::size_t left = prog.total - prog.done;
-    for (auto it = started.begin(); it != started.end();)
-      it = running.count(it->first) ? std::next(it) : started.erase(it);
-    std::vector<RunningRun> now_running;
-    for (const auto& [k, f] : running) {
-      const auto st = started.try_emplace(k, now).first->second;
-      now_running.push_back({f, std::chrono::duration<double>(now - st).count()});
-    }
-    const std::size_t queued = left > running.size() ? left - running.size() : 0;
-    prog.eta_s = estimate_eta(now_running, queued,
-                              ran_count > 0 ? ran_wall / static_cast<double>(ran_count) : -1,
-                              rep.parallel.jobs);
-    opt.progress(prog);
-  };
+  std::mutex mu;  // guards the report and the progress state
+  ProgressTracker progress(opt, rep, t0);
   {
     std::lock_guard<std::mutex> lk(mu);
-    report(true);
+    progress.report(true);
   }
-
-  // Two locks: `mu` for the report and progress, `store_mu` for the store, so
-  // a store write waiting on another process's lock does not stall the others.
+  // A second lock for the store, so that a store write waiting on another
+  // process's lock does not stall the others' progress.
   std::mutex store_mu;
-  // Stores a run that ended (here or on a worker rank) and counts it.
-  auto finish = [&](std::size_t k, ExecutedRun&& e) {
-    const PlannedRun& pr = plan.runs[k];
+  const FinishFn finish = [&](std::size_t k, ExecutedRun&& e) {
     RunOutcome o = std::move(e.outcome);
-    if (e.record) {
+    o.recorded = e.record.has_value();
+    if (e.record && store) {
       std::lock_guard<std::mutex> lk(store_mu);
-      o.run_id = store.store_run(*e.record, e.samples, rep.study_id, pr.point.dump(),
-                                 e.snapshot ? &*e.snapshot : nullptr);
+      o.run_id = store->store_run(*e.record, e.samples, rep.study_id, plan.runs[k].point.dump(),
+                                  e.snapshot ? &*e.snapshot : nullptr);
     }
     std::lock_guard<std::mutex> lk(mu);
-    running.erase(k);
-    ++prog.done;
-    if (o.status == RunStatus::ran) ++prog.ran, ++rep.ran;
-    if (o.status == RunStatus::failed) ++prog.failed, ++rep.failed;
-    ran_wall += o.result.wall_s;
-    ++ran_count;
+    progress.finished(k, o);
+    if (o.status == RunStatus::ran) ++rep.ran;
+    if (o.status == RunStatus::failed) ++rep.failed;
     rep.outcomes[k] = std::move(o);
-    report(true);
+    progress.report(true);
   };
-  if (opt.remote) {
-    rep.parallel.jobs = opt.remote->workers();
-    rep.parallel.threads = opt.threads > 0 ? opt.threads : opt.remote->default_threads();
-    rep.parallel.how = todo.empty() ? "nothing to run: every planned run is stored"
-                                    : std::to_string(rep.parallel.jobs) + " MPI worker rank(s), " +
-                                          std::to_string(rep.parallel.threads) +
-                                          " thread(s) per run, runs handed out as workers free up";
-    opt.remote->run_all(
-        plan, todo, rep.parallel.threads,
-        [&](std::size_t k, ExecutedRun&& e) { finish(k, std::move(e)); },
-        [&](const std::vector<WorkerState>& w) {
-          std::lock_guard<std::mutex> lk(mu);
-          prog.workers = rep.workers = w;
-          running.clear();
-          for (const auto& x : w)
-            if (x.run >= 0) running[static_cast<std::size_t>(x.run)] = x.fraction;
-          report(false);
-        });
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
-    auto worker = [&] {
-      for (;;) {
-        const std::size_t slot = next.fetch_add(1);
-        if (slot >= todo.size() || stop) return;
-        const std::size_t k = todo[slot];
-        try {
-          const double t_end = std::max(expected_sim_time(plan.runs[k].scene), 1e-300);
-          {
-            std::lock_guard<std::mutex> lk(mu);
-            running[k] = 0;
-            started[k] = Clock::now();
-            report(false);
-          }
-          ExecutedRun e = execute_run(plan.runs[k], rep.parallel.threads, [&](double t) {
-            std::lock_guard<std::mutex> lk(mu);
-            running[k] = t / t_end;
-            report(false);
-          });
-          finish(k, std::move(e));
-        } catch (...) {
-          // The store failed: stop the study, whatever the run did.
-          std::lock_guard<std::mutex> lk(mu);
-          if (!fatal) fatal = std::current_exception();
-          stop = true;
-          return;
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    try {
-      for (int j = 1; j < rep.parallel.jobs; ++j) pool.emplace_back(worker);
-    } catch (...) {
-      // No more threads could start: those started and this one do the work.
-    }
-    worker();
-    for (auto& t : pool) t.join();
-    if (fatal) std::rethrow_exception(fatal);
-  }
+  if (opt.remote)
+    run_remote(plan, todo, opt, rep, mu, progress, finish);
+  else
+    run_here(plan, todo, rep, mu, progress, finish);
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (plan.spec.type != StudyType::sweep && !plan.runs.empty())
     finish_calibration(plan, store, rep);
   return rep;
+}
+
+}  // namespace
+
+StudyReport run_plan(const Plan& plan, db::Store& store, const RunOptions& opt) {
+  return run_plan_in(plan, &store, opt);
+}
+
+StudyReport run_plan_unstored(const Plan& plan, const RunOptions& opt) {
+  return run_plan_in(plan, nullptr, opt);
 }
 
 }  // namespace dca::studies

@@ -1,7 +1,9 @@
 // Running a planned study against the store: runs already stored (same hash)
-// are reused, the rest run (several at once, or one with several threads) and
-// each is stored in one transaction as it ends; a calibration study then fits
-// its runs and stores the calibration. Progress goes to a callback.
+// are reused, the rest run (several at once, or one with several threads, or
+// on MPI worker ranks) and each is stored in one transaction as it ends; a
+// calibration study then fits its runs and stores the calibration. Progress
+// goes to a callback. The entry point from a spec is run_study
+// (studies/study.hpp); run_plan is its second half.
 #pragma once
 
 #include <cstdint>
@@ -14,45 +16,9 @@
 #include "core/run_result.hpp"
 #include "db/store.hpp"
 #include "studies/planner.hpp"
+#include "studies/study_progress.hpp"
 
 namespace dca::studies {
-
-// A worker rank of a distributed study (studies/mpi_study.hpp), as progress shows it.
-struct WorkerState {
-  int rank = 0;
-  std::string host;
-  long run = -1;  // plan index of the run in flight; -1: idle
-  double fraction = 0;
-  std::size_t runs_done = 0;
-  bool lost = false;  // silent beyond the timeout: its run went back to the queue
-};
-
-struct StudyProgress {
-  std::size_t total = 0, done = 0, reused = 0, ran = 0, failed = 0;
-  struct Running {
-    std::size_t index;
-    double fraction;  // of the run's expected simulated time
-  };
-  std::vector<Running> running;
-  std::vector<WorkerState> workers;  // distributed studies only
-  double wall_s = 0, eta_s = -1;     // -1: no estimate yet
-};
-using StudyProgressFn = std::function<void(const StudyProgress&)>;
-
-// Seconds a study has left. A running run's rest comes from its own rate once
-// it is 5 % done (the runs of one study differ in cost by orders of magnitude,
-// so the mean of the finished ones can be far off for the one running), else
-// from that mean less its elapsed time; queued runs count at the mean; the
-// work is shared over `jobs` and the result is never less than the longest
-// running rest. A steady stop can end a run early, so the rate-based part is
-// an upper bound. -1 where nothing gives an estimate yet (mean_run_s < 0: no
-// run finished).
-struct RunningRun {
-  double fraction;   // of the run's expected simulated time
-  double elapsed_s;  // wall time since it started
-};
-double estimate_eta(const std::vector<RunningRun>& running, std::size_t queued, double mean_run_s,
-                    int jobs);
 
 enum class RunStatus { reused, ran, failed };
 const char* to_string(RunStatus s);
@@ -62,6 +28,9 @@ struct RunOutcome {
   std::int64_t run_id = 0;  // 0: not stored (the run threw)
   core::RunResult result;   // for a reused run: its stored record (no samples)
   std::string error;        // why a failed run failed
+  // A result to use: reused, or run to its end (a record, stored where there
+  // is a store); false for a run that threw.
+  bool recorded = false;
 };
 
 // One planned run executed in this process, ready to store: its record,
@@ -138,7 +107,10 @@ struct StudyReport {
   std::string calibration_error;
 };
 
-StudyReport run_study(const Plan& plan, db::Store& store, const RunOptions& opt = {});
+StudyReport run_plan(const Plan& plan, db::Store& store, const RunOptions& opt = {});
+// The same without a store: every run runs and nothing is kept (dca calibrate
+// without --db); a calibration plan is fitted all the same.
+StudyReport run_plan_unstored(const Plan& plan, const RunOptions& opt = {});
 
 // Which planned runs the store already holds (for --plan).
 std::vector<bool> stored_runs(const Plan& plan, db::Store& store);

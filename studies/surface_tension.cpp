@@ -1,13 +1,10 @@
 #include "studies/surface_tension.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-
-#include "core/simulation.hpp"
 
 namespace dca::studies {
 
@@ -15,35 +12,6 @@ std::vector<double> paper_alpha1_values() {
   std::vector<double> v;
   for (int k = 0; k < 7; ++k) v.push_back(2.0e-5 + k * (5.5e-4 - 2.0e-5) / 6.0);
   return v;
-}
-
-SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
-                                               const std::vector<double>& alpha1,
-                                               std::optional<double> target_gamma,
-                                               const CalibrationProgress& progress) {
-  if (alpha1.empty()) throw std::invalid_argument("alpha1: the list is empty");
-  for (double a : alpha1)
-    if (!(a > 0) || !std::isfinite(a))
-      throw std::invalid_argument("alpha1: values must be finite and > 0 J");
-  if (!base.forces.pair_force)
-    throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.droplet_probe)
-    throw std::invalid_argument("the scene has no droplet probe (/probes/droplet)");
-  if (target_gamma && !(*target_gamma > 0))
-    throw std::invalid_argument("target gamma must be > 0 N/m");
-
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<SurfaceTensionPoint> points;
-  for (std::size_t k = 0; k < alpha1.size(); ++k) {
-    if (progress.run_started) progress.run_started(k, alpha1.size(), alpha1[k]);
-    core::Scene s = base;
-    s.forces.pair_force->strengths.alpha1 = alpha1[k];
-    core::Simulation<2> sim(s);
-    points.push_back(surface_tension_point(alpha1[k], sim.run(progress.run_progress)));
-  }
-  SurfaceTensionResult res = fit_surface_tension(base.name, std::move(points), target_gamma);
-  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return res;
 }
 
 SurfaceTensionPoint surface_tension_point(double alpha1, const core::RunResult& r) {

@@ -3,7 +3,6 @@
 // gamma = k alpha1 + b, and the alpha1 that gives a target gamma.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include "calibration/linear_fit.hpp"
 #include "core/run_result.hpp"
 #include "core/scene.hpp"
+#include "studies/study_progress.hpp"
 
 namespace dca::studies {
 
@@ -35,18 +35,15 @@ struct SurfaceTensionResult {
   double wall_s = 0;
 };
 
-// Called before each run (index, total, alpha1) and with the run's progress.
-struct CalibrationProgress {
-  std::function<void(std::size_t, std::size_t, double)> run_started;
-  core::ProgressFn run_progress;
-};
-
-// Throws std::invalid_argument for an empty or non-positive alpha1 list, and
-// std::runtime_error when fewer than two runs give a usable gamma.
+// Runs the calibration without a store (studies/calibration_study.cpp: the
+// runs of a calibration study, run by the study runner, base.threads per run,
+// 0 = choose). Throws std::invalid_argument for an empty or non-positive
+// alpha1 list, and std::runtime_error when fewer than two runs give a usable
+// gamma.
 SurfaceTensionResult calibrate_surface_tension(const core::Scene& base,
                                                const std::vector<double>& alpha1,
                                                std::optional<double> target_gamma,
-                                               const CalibrationProgress& progress = {});
+                                               const StudyProgressFn& progress = {});
 
 // One point from a finished run (gamma NaN when the run failed or measured none).
 SurfaceTensionPoint surface_tension_point(double alpha1, const core::RunResult& r);

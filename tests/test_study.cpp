@@ -231,14 +231,14 @@ TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stor
   RunOptions opt;
   opt.jobs = 2;
   opt.threads = 1;
-  const auto r1 = run_study(plan_of(spec, &store), store, opt);
+  const auto r1 = run_plan(plan_of(spec, &store), store, opt);
   CHECK(r1.planned == 2);
   CHECK(r1.ran == 2);
   CHECK(r1.reused == 0);
   CHECK(store.run_count() == 2);
   CHECK(scalar(store, "SELECT count(*) FROM samples") > 0);
   spec["vary"][0]["values"] = {2e-4, 4e-4, 5e-4};
-  const auto r2 = run_study(plan_of(spec, &store), store, opt);
+  const auto r2 = run_plan(plan_of(spec, &store), store, opt);
   CHECK(r2.reused == 2);
   CHECK(r2.ran == 1);
   CHECK(r2.outcomes[0].result.summary.at("gamma") == r1.outcomes[0].result.summary.at("gamma"));
@@ -250,7 +250,7 @@ TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stor
   json bad = small_spec("throws");
   bad["set"]["time.dt"] = 1e-3;  // above the CFL limit: the engine refuses it
   bad["vary"] = {{{"param", "alpha1"}, {"values", {2e-4}}}};
-  const auto r3 = run_study(plan_of(bad, &store), store, opt);
+  const auto r3 = run_plan(plan_of(bad, &store), store, opt);
   CHECK(r3.failed == 1);
   CHECK_THAT(r3.outcomes[0].error, Catch::Contains("/time/dt"));
   // Refused by the engine: stored as a failed run with its reason, and reused
@@ -261,7 +261,7 @@ TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stor
   REQUIRE(rec);
   CHECK(rec->termination == "refused");
   CHECK_THAT(rec->detail, Catch::Contains("exceeds the CFL limit"));
-  const auto r4 = run_study(plan_of(bad, &store), store, opt);
+  const auto r4 = run_plan(plan_of(bad, &store), store, opt);
   CHECK(r4.reused == 1);
   CHECK(r4.ran == 0);
   CHECK(r4.outcomes[0].result.reason == dca::core::Termination::refused);
@@ -271,7 +271,7 @@ TEST_CASE("Study: stored runs are reused, and a scene the engine refuses is stor
 TEST_CASE("Study: calibrations are stored with their runs and read by later studies", "[study]") {
   TempPath t;
   dca::db::Store store(t.str());
-  const auto rep = run_study(plan_of(tiny_calibration(), &store), store);
+  const auto rep = run_plan(plan_of(tiny_calibration(), &store), store);
   INFO(rep.calibration_error);
   REQUIRE(rep.calibration_id > 0);
   const auto cal = store.latest_calibration("surface_tension");
@@ -305,7 +305,7 @@ TEST_CASE("Study: a calibration whose measured value does not follow the paramet
   json st = tiny_calibration();
   st["vary"][0]["values"] = {1e-4, 3e-4, 5e-4};
   st["target"] = 0.05;
-  const auto rep = run_study(plan_of(st, &store), store);
+  const auto rep = run_plan(plan_of(st, &store), store);
   CHECK(rep.ran == 3);
   CHECK(rep.calibration_id == 0);
   CHECK_THAT(rep.calibration_error, Catch::Contains("gamma does not rise with alpha1") &&
@@ -356,7 +356,7 @@ TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and r
   REQUIRE(before < 6);  // killed mid-way, not after the end
   CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
         0);
-  const auto rep = run_study(plan_of(spec, &store), store);
+  const auto rep = run_plan(plan_of(spec, &store), store);
   CHECK(rep.reused == static_cast<std::size_t>(before));
   CHECK(rep.ran == 6 - static_cast<std::size_t>(before));
   CHECK(store.run_count() == 6);
@@ -397,7 +397,7 @@ TEST_CASE("Study: a process killed inside a run's transaction leaves no trace of
   const Plan p = plan_of(spec, &store);
   CHECK(store.find_run(p.runs[0].hash));
   CHECK_FALSE(store.find_run(p.runs[1].hash));
-  const auto rep = run_study(p, store);
+  const auto rep = run_plan(p, store);
   CHECK(rep.reused == 1);
   CHECK(rep.ran == 2);
   CHECK(store.run_count() == 3);
@@ -501,7 +501,7 @@ TEST_CASE("Study: a calibration is used only at its own resolution, kernel and p
           "[study]") {
   TempPath t;
   dca::db::Store store(t.str());
-  REQUIRE(run_study(plan_of(tiny_calibration(), &store), store).calibration_id > 0);
+  REQUIRE(run_plan(plan_of(tiny_calibration(), &store), store).calibration_id > 0);
   json sweep = small_spec("coarser");
   sweep["use_calibrations"] = {"alpha1"};
   CHECK_NOTHROW(plan_of(sweep, &store));

@@ -1,11 +1,10 @@
-// dca force-profile and dca params: what a scene's models are, without running them.
-#include <cmath>
+// dca force-profile: a scene's pair force F(r) tabulated, and its mean-field
+// surface tension and virial pressure, without running the scene.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "core/scene.hpp"
 #include "core/scene_io/scene_json.hpp"
@@ -14,24 +13,6 @@ using nlohmann::json;
 
 namespace dca::cli {
 namespace {
-
-template <class T>
-void print_params(const char* section, json& out, bool table) {
-  for (const auto& spec : T::kParams) {
-    if (table)
-      std::printf("  %-40s %-8s %-12g %-22s %s\n",
-                  (std::string(section) + "." + std::string(spec.name)).c_str(),
-                  std::string(spec.unit).c_str(), spec.def, spec.range_text().c_str(),
-                  std::string(spec.description).c_str());
-    out.push_back({{"key", std::string(section) + "." + std::string(spec.name)},
-                   {"unit", spec.unit},
-                   {"default", spec.def},
-                   {"range", spec.range_text()},
-                   {"description", spec.description}});
-  }
-}
-
-}  // namespace
 
 int cmd_force_profile(const std::string& path, const std::vector<std::string>& sets,
                       const Common& c) {
@@ -90,39 +71,21 @@ int cmd_force_profile(const std::string& path, const std::vector<std::string>& s
   return 0;
 }
 
-// Every scene parameter from the models' own declarations: the same tables
-// drive parsing and validation, so this list cannot drift from what is accepted.
-int cmd_params(const Common& c) {
-  using namespace dca::core;
-  json out = json::array();
-  const bool t = !c.json_out;
-  if (t)
-    std::printf("  %-40s %-8s %-12s %-22s %s\n", "key", "unit", "default", "allowed",
-                "description");
-  print_params<Material>("material", out, t);
-  print_params<Resolution>("resolution", out, t);
-  print_params<KernelSpec>("kernel", out, t);
-  print_params<NumericsSpec>("numerics", out, t);
-  print_params<StabilitySpec>("stability", out, t);
-  print_params<MonaghanViscosity>("forces.artificial_viscosity", out, t);
-  print_params<MorrisViscosity>("forces.laminar_viscosity", out, t);
-  print_params<InterfacialViscosity>("forces.interfacial_viscosity", out, t);
-  print_params<PairStrengthParams>("forces.pair_force", out, t);
-  print_params<TartakovskyPanchenko>("forces.pair_force[law=tartakovsky_panchenko]", out, t);
-  print_params<PaperPotential>("forces.pair_force[law=paper_potential]", out, t);
-  print_params<LiuMeakinHuang>("forces.pair_force[law=liu_meakin_huang]", out, t);
-  print_params<Gravity>("forces.gravity", out, t);
-  print_params<MonaghanKajtarWall>("forces.wall_repulsion", out, t);
-  print_params<SubstrateSpec>("substrate", out, t);
-  print_params<TimeSpec>("time", out, t);
-  print_params<DropletProbeSpec>("probes.droplet", out, t);
-  print_params<SessileProbeSpec>("probes.sessile", out, t);
-  print_params<SlipProbeSpec>("probes.slip", out, t);
-  print_params<TubeProbeSpec>("probes.tube", out, t);
-  print_params<SteadySpec>("stop.steady", out, t);
-  print_params<VtkSpec>("output.vtk", out, t);
-  if (c.json_out) std::cout << out.dump(2) << "\n";
-  return 0;
+struct ForceProfileArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+};
+
+}  // namespace
+
+Verb add_force_profile(CLI::App& app, Common& c) {
+  auto a = std::make_shared<ForceProfileArgs>();
+  auto* fpc = app.add_subcommand("force-profile",
+                                 "tabulate a scene's pair force F(r) and its mean-field values");
+  fpc->add_option("scene", a->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  fpc->add_option("--set", a->sets, "override a scene value: key.path=value (repeatable)");
+  add_common(fpc, c);
+  return {fpc, [a, &c] { return cmd_force_profile(a->scene, a->sets, c); }};
 }
 
 }  // namespace dca::cli

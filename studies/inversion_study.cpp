@@ -1,0 +1,296 @@
+#include "studies/inversion_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "calibration/inversion.hpp"
+#include "calibration/lab_curve.hpp"
+#include "core/forces/interfacial_viscosity.hpp"
+#include "core/scene_io/scene_json.hpp"
+#include "studies/tube_fits.hpp"
+
+using nlohmann::json;
+
+namespace dca::studies {
+namespace {
+
+json finite(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+// A direction column selects its rows; without one every row is taken as the
+// requested direction.
+std::vector<calibration::LabPoint> lab_points(const InversionRequest& req) {
+  const auto lab = calibration::read_lab_curve(req.target, req.eta, req.gamma);
+  std::vector<calibration::LabPoint> use;
+  for (const auto& p : lab)
+    if (p.direction.empty() || p.direction == req.direction) use.push_back(p);
+  if (use.empty())
+    throw std::invalid_argument("--target: no " + req.direction + " rows in '" + req.target + "'");
+  return use;
+}
+
+// The --verify spec with eta* = e and the lab's direction in place of any
+// eta*, slip-length or direction axis it varies, named after its role.
+StudySpec sweep_spec(const InversionRequest& req, double e, const std::string& role) {
+  json spec = core::read_json_file(req.verify);
+  if (!spec.is_object() || !spec.contains("vary") || !spec["vary"].is_array())
+    throw std::invalid_argument("--verify: '" + req.verify + "' is not a sweep spec with /vary");
+  json vary = json::array();
+  for (const auto& ax : spec["vary"]) {
+    const std::string p = expand_param(ax.value("param", ""));
+    if (p == "forces.interfacial_viscosity.eta_star" || p == "substrate.direction" ||
+        p == "forces.interfacial_viscosity.slip_length")
+      continue;
+    vary.push_back(ax);
+  }
+  vary.push_back({{"param", "eta_star"}, {"values", {e}}});
+  vary.push_back({{"param", "direction"}, {"values", {req.direction}}});
+  spec["vary"] = vary;
+  char name[128];
+  std::snprintf(name, sizeof name, "%s_%s_%s_%.6g",
+                spec.value("name", std::string("study")).c_str(), role.c_str(),
+                req.direction.c_str(), e);
+  spec["name"] = name;
+  return parse_study_spec(spec, std::filesystem::path(req.verify).parent_path().string(),
+                          "--verify '" + req.verify + "'");
+}
+
+// The simulated sweeps of one inversion: each run through run_study and
+// fitted with the stored fits' options; their records for the result.
+class Sweeps {
+ public:
+  Sweeps(db::Store& store, const InversionRequest& req, const std::vector<FitNode>& nodes,
+         const InversionWatch& watch)
+      : store_(store), req_(req), nodes_(nodes), watch_(watch) {}
+
+  // The node at eta* = e, or nullopt with `error` set.
+  std::optional<FitNode> at(double e, const std::string& role, std::string& error) {
+    const StudySpec spec = sweep_spec(req_, e, role);
+    if (watch_.note) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s: sweep at eta* = %g Pa s (%s)", role.c_str(), e,
+                    spec.name.c_str());
+      watch_.note(line);
+    }
+    StudyOptions opt;
+    opt.threads = req_.threads;
+    const StudyOutcome out =
+        run_study(spec, store_, opt, watch_.progress_for ? watch_.progress_for(spec) : nullptr);
+    if (watch_.study_done) watch_.study_done(out);
+    const StudyReport& rep = out.report;
+    ran_ += static_cast<int>(rep.ran);
+    json rec = {{"role", role},   {"study", spec.name},   {"eta_star", e},
+                {"ran", rep.ran}, {"reused", rep.reused}, {"failed", rep.failed}};
+    std::optional<FitNode> node = fit(spec.name, e, error);
+    if (node)
+      rec.update({{"A", node->A}, {"B", node->B}, {"fit_id", node->fit_id}});
+    else
+      rec["error"] = error;
+    records_.push_back(rec);
+    return node;
+  }
+  const json& records() const { return records_; }
+  int simulations() const { return ran_; }
+
+ private:
+  // theta_s of the surrogate at e (its rate-independent limit; the nearest
+  // fitted eta* outside their range), and the stored fits' options.
+  std::optional<FitNode> fit(const std::string& study, double e, std::string& error) {
+    TubeFitOptions fo;
+    fo.study = study;
+    const double ec = std::clamp(e, nodes_.front().eta_star, nodes_.back().eta_star);
+    fo.theta_s_advancing = fo.theta_s_receding =
+        surrogate_theta(nodes_, 1e-300, ec, req_.direction);
+    fo.fit = nodes_.front().options;
+    const auto vf = fit_tube_runs(store_, fo);
+    if (vf.size() != 1 || !vf[0].error.empty()) {
+      error = vf.empty() ? "no runs with an angle" : vf[0].error;
+      return std::nullopt;
+    }
+    FitNode node{e,
+                 vf[0].fit.A,
+                 vf[0].fit.B,
+                 vf[0].theta_s,
+                 vf[0].fit.ca_min,
+                 nodes_.front().normalised,
+                 vf[0].fit_id};
+    node.options = fo.fit;
+    node.study = study;
+    if (!vf[0].run_ids.empty()) set_eq18_from_run(store_, vf[0].run_ids.front(), node);
+    return node;
+  }
+
+  db::Store& store_;
+  const InversionRequest& req_;
+  const std::vector<FitNode>& nodes_;  // the stored fits, before refinement
+  const InversionWatch& watch_;
+  json records_ = json::array();
+  int ran_ = 0;
+};
+
+double slip_at(const FitNode& n0, double e) {
+  return core::InterfacialViscosity::slip_from_eta_star(n0.eta, n0.L0, e, n0.area_over_L0);
+}
+
+json inversion_json(const InversionRequest& req, const std::vector<calibration::LabPoint>& use,
+                    const RefinedInversion& ref, const RefineOptions& ro) {
+  const auto& inv = ref.inv;
+  const auto& n0 = ref.nodes.front();
+  json j = {{"eta_star", inv.eta_star},
+            {"slip_length", finite(slip_at(n0, inv.eta_star))},
+            {"interval",
+             {{"eta_star", {inv.lo, inv.hi}},
+              {"slip_length", {finite(slip_at(n0, inv.hi)), finite(slip_at(n0, inv.lo))}}}},
+            {"misfit", inv.misfit},
+            {"misfit_units", use.front().sigma > 0 ? "chi^2 / n (lab sigmas)" : "deg^2 (mean)"},
+            {"at_bound", inv.at_bound},
+            {"direction", req.direction},
+            {"points", use.size()},
+            {"method", inv.method},
+            {"evaluations", inv.evaluations},
+            {"slip_from", {{"eta", n0.eta}, {"L0", n0.L0}, {"equation", "Bao et al. Eq. 18"}}}};
+  json fits = json::array();
+  for (const auto& n : ref.nodes)
+    fits.push_back({{"eta_star", n.eta_star},
+                    {"A", n.A},
+                    {"B", n.B},
+                    {"theta_s", n.theta_s},
+                    {"fit_id", n.fit_id},
+                    {"study", n.study}});
+  j["surrogate"] = {
+      {"fits", fits},
+      {"eta_star_range", {n0.eta_star, ref.nodes.back().eta_star}},
+      {"interpolation", "ln A, B, theta_s: monotone cubic (Fritsch-Carlson) in eta*"}};
+  json steps = json::array();
+  for (const auto& st : ref.steps)
+    steps.push_back({{"eta_star", st.eta_star},
+                     {"reason", st.reason},
+                     {"predicted_misfit", st.predicted_misfit},
+                     {"simulated_misfit", finite(st.simulated_misfit)},
+                     {"best_after", st.best_after},
+                     {"misfit_after", st.misfit_after}});
+  j["refinement"] = {{"max_simulations", req.refine},
+                     {"eta_star_bounds", {ro.eta_lo, ro.eta_hi}},
+                     {"steps", steps},
+                     {"stop_reason", ref.stop_reason}};
+  return j;
+}
+
+// The verification: a simulated sweep at the best eta*, its own fit's
+// misfit beside the surrogate's. Refinement that ended on a simulated eta*
+// has it already.
+json verification(const std::vector<calibration::LabPoint>& use, const InversionRequest& req,
+                  const RefinedInversion& ref, Sweeps& sweeps) {
+  if (ref.node_at_best)
+    return {{"study", ref.node_at_best->study},
+            {"eta_star", ref.node_at_best->eta_star},
+            {"misfit", ref.node_at_best_misfit},
+            {"A", ref.node_at_best->A},
+            {"B", ref.node_at_best->B},
+            {"fit_id", ref.node_at_best->fit_id},
+            {"ran", 0},
+            {"from", "a simulated eta* at the best (no new run)"}};
+  std::string err;
+  const auto vn = sweeps.at(ref.inv.eta_star, "verify", err);
+  json ver = sweeps.records().back();
+  ver["misfit"] = vn ? json(node_misfit(use, *vn, req.direction)) : json(nullptr);
+  return ver;
+}
+
+// Stored in the fits table (kind "inversion") with what a report draws: the
+// lab points, the surrogate's curve at the best eta* and the misfit profile
+// over the fitted range; linked to the runs of the fits it used.
+std::int64_t store_inversion(db::Store& store, const InversionRequest& req,
+                             const std::vector<calibration::LabPoint>& use,
+                             const RefinedInversion& ref, const json& j) {
+  json rec_j = j;
+  rec_j["target"] = req.target;
+  if (!req.study.empty()) rec_j["study"] = req.study;
+  json labj = json::array();
+  double ca_lo = use.front().ca, ca_hi = use.front().ca;
+  for (const auto& p : use) {
+    labj.push_back({{"ca", p.ca}, {"theta_d", p.theta_d}, {"sigma", p.sigma}});
+    ca_lo = std::min(ca_lo, p.ca);
+    ca_hi = std::max(ca_hi, p.ca);
+  }
+  rec_j["lab"] = labj;
+  const auto final_model = [&](double ca, double e) {
+    return surrogate_theta(ref.nodes, ca, e, req.direction);
+  };
+  json cca = json::array(), cth = json::array();
+  for (int k = 0; k < 60; ++k) {
+    const double ca = ca_hi > ca_lo ? ca_lo * std::pow(ca_hi / ca_lo, k / 59.0) : ca_lo;
+    cca.push_back(ca);
+    cth.push_back(finite(final_model(ca, ref.inv.eta_star)));
+  }
+  rec_j["curve"] = {{"ca", cca}, {"theta_d", cth}};
+  json pe = json::array(), pm = json::array();
+  const double e0 = ref.nodes.front().eta_star, e1 = ref.nodes.back().eta_star;
+  for (int k = 0; k < 81; ++k) {
+    const double e = e0 + (e1 - e0) * k / 80.0;
+    pe.push_back(e);
+    pm.push_back(finite(calibration::curve_misfit(use, final_model, e)));
+  }
+  rec_j["profile"] = {{"eta_star", pe}, {"misfit", pm}};
+  db::ResultRecord rec;
+  rec.kind = "inversion";
+  if (!req.study.empty())
+    if (const auto s = store.study(req.study)) rec.study_id = s->id;
+  rec.result_json = rec_j.dump();
+  std::vector<std::int64_t> node_ids;
+  for (const auto& n : ref.nodes) node_ids.push_back(n.fit_id);
+  for (const auto& f : store.fits())
+    if (std::find(node_ids.begin(), node_ids.end(), f.id) != node_ids.end())
+      rec.run_ids.insert(rec.run_ids.end(), f.run_ids.begin(), f.run_ids.end());
+  std::sort(rec.run_ids.begin(), rec.run_ids.end());
+  rec.run_ids.erase(std::unique(rec.run_ids.begin(), rec.run_ids.end()), rec.run_ids.end());
+  return store.store_fit(rec);
+}
+
+}  // namespace
+
+InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,
+                                  const InversionWatch& watch) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto use = lab_points(req);
+  const std::optional<std::string> study =
+      req.study.empty() ? std::nullopt : std::optional(req.study);
+  const auto nodes = surrogate_nodes(store, req.direction, study);
+  if (nodes.size() < 2)
+    throw std::invalid_argument("the store holds " + std::to_string(nodes.size()) + " " +
+                                req.direction +
+                                " power-law fit(s) at distinct eta*; the surrogate needs 2: run a "
+                                "sweep over eta* and dca fit first");
+  const double eta_hi = req.eta_star_max ? *req.eta_star_max : 2 * nodes.back().eta_star;
+  if (!(eta_hi >= nodes.back().eta_star) || !std::isfinite(eta_hi))
+    throw std::invalid_argument("--eta-star-max: must be >= the largest fitted eta* (" +
+                                std::to_string(nodes.back().eta_star) + " Pa s) and finite");
+
+  Sweeps sweeps(store, req, nodes, watch);
+  RefineOptions ro;
+  ro.max_simulations = req.refine;
+  ro.eta_lo = 0;
+  ro.eta_hi = eta_hi;
+  InversionOutcome out;
+  out.refined = refine_inversion(
+      use, nodes, req.direction,
+      [&](double e, std::string& err) { return sweeps.at(e, "refine", err); }, ro);
+  const RefinedInversion& ref = out.refined;
+  out.lab_points = use.size();
+  out.slip_length = slip_at(ref.nodes.front(), ref.inv.eta_star);
+  json& j = out.result;
+  j = inversion_json(req, use, ref, ro);
+  if (!req.verify.empty()) j["verification"] = verification(use, req, ref, sweeps);
+  j["sweeps"] = sweeps.records();
+  j["simulations"] = sweeps.simulations();
+  j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  j["fit_id"] = store_inversion(store, req, use, ref, j);
+  return out;
+}
+
+}  // namespace dca::studies
