@@ -70,6 +70,12 @@ void end_progress_line(bool enabled) {
   if (enabled && isatty(fileno(stderr))) std::fputc('\n', stderr);
 }
 
+void study_finished(const studies::StudyOutcome& o, bool enabled) {
+  if (!enabled) return;
+  end_progress_line(true);
+  std::fprintf(stderr, "[study %s] %s\n", o.plan.spec.name.c_str(), o.report.parallel.how.c_str());
+}
+
 std::string point_text(const json& point) {
   std::string s;
   for (auto it = point.begin(); it != point.end(); ++it) {

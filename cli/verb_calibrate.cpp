@@ -128,15 +128,15 @@ std::string scene_file(const CalibrateArgs& a, const char* full, const char* qui
 // Runs the request against the store of --db (as a study), or without one.
 json calibrate(const studies::CalibrationRequest& req, const CalibrateArgs& a, const Common& c) {
   const auto progress = study_progress(studies::to_string(req.type), !c.quiet, a.db);
-  json j;
   if (a.db.empty()) {
-    j = studies::run_calibration(req, nullptr, progress);
-  } else {
-    db::Store store = open_store(a.db);
-    j = studies::run_calibration(req, &store, progress);
-    j["db"] = a.db;
+    const json j = studies::run_calibration(req, nullptr, progress);
+    end_progress_line(!c.quiet);
+    return j;
   }
-  end_progress_line(!c.quiet);
+  db::Store store = open_store(a.db);
+  json j = studies::run_calibration(
+      req, &store, progress, [&c](const studies::StudyOutcome& o) { study_finished(o, !c.quiet); });
+  j["db"] = a.db;
   return j;
 }
 

@@ -47,11 +47,7 @@ studies::InversionWatch sweep_display(const InvertArgs& a, const Common& c) {
   w.progress_for = [db = a.db](const studies::StudySpec& s) {
     return study_progress(s.name, true, db);
   };
-  w.study_done = [](const studies::StudyOutcome& o) {
-    end_progress_line(true);
-    std::fprintf(stderr, "[study %s] %s\n", o.plan.spec.name.c_str(),
-                 o.report.parallel.how.c_str());
-  };
+  w.study_done = [](const studies::StudyOutcome& o) { study_finished(o, true); };
   return w;
 }
 

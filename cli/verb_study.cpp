@@ -89,11 +89,7 @@ json study_step(const studies::StudySpec& spec, db::Store& store, const std::str
   opt.remote = remote;
   const auto out =
       studies::run_study(spec, store, opt, study_progress(spec.name, !c.quiet, db_path));
-  if (!plan_only) {
-    end_progress_line(!c.quiet);
-    if (!c.quiet)
-      std::fprintf(stderr, "[study %s] %s\n", spec.name.c_str(), out.report.parallel.how.c_str());
-  }
+  if (!plan_only) study_finished(out, !c.quiet);
   if (!c.json_out) plan_only ? print_plan(out) : print_report(out, db_path);
   return studies::to_json(out, db_path);
 }

@@ -5,7 +5,6 @@
 
 #include "core/scene_io/scene_json.hpp"
 #include "studies/calibration_json.hpp"
-#include "studies/study.hpp"
 
 using nlohmann::json;
 
@@ -185,11 +184,13 @@ StudySpec calibration_spec(const CalibrationRequest& req, db::Store& store) {
 }
 
 json run_calibration(const CalibrationRequest& req, db::Store* store,
-                     const StudyProgressFn& progress) {
+                     const StudyProgressFn& progress,
+                     const std::function<void(const StudyOutcome&)>& study_done) {
   if (store) {
     StudyOptions opt;
     opt.threads = req.threads;
     const StudyOutcome out = run_study(calibration_spec(req, *store), *store, opt, progress);
+    if (study_done) study_done(out);
     const StudyReport& rep = out.report;
     if (!rep.calibration_error.empty()) throw std::runtime_error(rep.calibration_error);
     json cal = rep.calibration;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "db/store.hpp"
 #include "studies/contact_angle.hpp"
 #include "studies/planner.hpp"
+#include "studies/study.hpp"
 #include "studies/study_runner.hpp"
 #include "studies/surface_tension.hpp"
 
@@ -62,9 +64,10 @@ StudySpec calibration_spec(const CalibrationRequest& req, db::Store& store);
 // Runs the calibration and returns its JSON (what --out writes). With a
 // store it is the calibration study (stored runs reused, runs and the
 // calibration stored), and the JSON also holds calibration_id and the study's
-// counts; without one the runs are not kept. Throws std::runtime_error when
-// the fit fails.
+// counts, and `study_done` sees the study's outcome; without one the runs are
+// not kept. Throws std::runtime_error when the fit fails.
 nlohmann::json run_calibration(const CalibrationRequest& req, db::Store* store,
-                               const StudyProgressFn& progress = {});
+                               const StudyProgressFn& progress = {},
+                               const std::function<void(const StudyOutcome&)>& study_done = {});
 
 }  // namespace dca::studies
