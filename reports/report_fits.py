@@ -80,7 +80,7 @@ def fig_normalised(ctx):
             lab = f"{label} (θs = {fmt(fnum(corr.get('theta_s')))}°)"
             cx = ca
             if key == "seebergh_berg_x":
-                # Its two branches do not meet at Ca = 1e-3 (README "Fits and inversion"): where
+                # Its two branches do not meet at Ca = 1e-3 (docs/results/fits_inversion.md): where
                 # x falls as Ca rises the next branch starts, and no line may join them.
                 cut = np.where(np.diff(v) < 0)[0] + 1
                 cx, v = np.insert(ca, cut, np.nan), np.insert(v, cut, np.nan)
@@ -239,8 +239,8 @@ def fig_inversion(ctx):
     if isinstance(ver, dict) and ok(ver.get("eta_star"), ver.get("misfit")):
         a1.plot([ver["eta_star"]], [ver["misfit"]], "gD", label="verification (simulated)")
     steps = [s for s in dig(r, "refinement", "steps") or [] if isinstance(s, dict)]
-    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps if ok(s.get("eta_star"),
-                                                                          s.get("simulated_misfit"))]
+    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps
+          if ok(s.get("eta_star"), s.get("simulated_misfit"))]
     if sm:
         a1.plot(*zip(*sm), "kx", label="refinement simulations")
     a1.set_xlabel("η* (Pa s)")
