@@ -1,12 +1,8 @@
 // dca study SPEC: a study (or suite of studies) through studies::run_study,
 // locally or as rank 0 of an MPI job; prints the plan or the summary.
-#include <unistd.h>
-
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -5,18 +5,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
 
-#include "core/errors.hpp"
 #include "core/version.hpp"
 #include "studies/calibration_study.hpp"
-
-using nlohmann::json;
 
 namespace dca::studies {
 std::size_t particle_count(const core::Scene& s) {
