@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/progress.hpp"
@@ -32,17 +33,15 @@ void write_samples_csv(const std::string& path, const dca::core::RunResult& r) {
   }
 }
 
-}  // namespace
-
 int cmd_run(const std::string& path, const std::vector<std::string>& sets,
             const std::string& samples_csv, const std::string& gamma_from, const Common& c) {
   dca::core::Scene scene = dca::core::load_scene(path, sets);
   if (c.threads) scene.threads = c.threads;
   if (!gamma_from.empty()) {
-    if (!scene.tube_probe || !scene.forces.pair_force)
+    auto* tube = scene.probe<dca::core::TubeProbeSpec>();
+    if (!tube || !scene.forces.pair_force)
       throw std::invalid_argument("--gamma-from needs a scene with a tube probe and a pair force");
-    scene.tube_probe->gamma =
-        gamma_from_calibration(gamma_from, scene.forces.pair_force->strengths.alpha1);
+    tube->gamma = gamma_from_calibration(gamma_from, scene.forces.pair_force->strengths.alpha1);
   }
   dca::cli::ProgressPrinter pp(!c.quiet);
   dca::core::Simulation<2> sim(scene);
@@ -64,7 +63,7 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
   j["warnings"] = r.warnings;
   for (const auto& w : r.warnings) std::fprintf(stderr, "dca: warning: %s\n", w.c_str());
   for (const auto& [k, v] : r.summary) j[k] = v;
-  if (scene.tube_probe) j["gamma"] = scene.tube_probe->gamma;
+  if (const auto* tube = scene.probe<dca::core::TubeProbeSpec>()) j["gamma"] = tube->gamma;
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -79,6 +78,27 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
     }
   }
   return dca::core::is_failure(r.reason) ? 2 : 0;
+}
+
+struct RunArgs {
+  std::string scene, samples_csv, gamma_from;
+  std::vector<std::string> sets;
+};
+
+}  // namespace
+
+Verb add_run(CLI::App& app, Common& c) {
+  auto a = std::make_shared<RunArgs>();
+  auto* run = app.add_subcommand("run", "run one scene and print its measured quantities");
+  run->add_option("scene", a->scene, "scene JSON file")->required()->check(CLI::ExistingFile);
+  run->add_option("--set", a->sets, "override a scene value: key.path=value (repeatable)");
+  run->add_option("--samples", a->samples_csv, "write every probe sample to this CSV file");
+  run->add_option("--gamma-from", a->gamma_from,
+                  "tube probe: gamma for Ca from a surface-tension calibration's --out JSON, "
+                  "interpolated at the scene's alpha1")
+      ->check(CLI::ExistingFile);
+  add_common(run, c);
+  return {run, [a, &c] { return cmd_run(a->scene, a->sets, a->samples_csv, a->gamma_from, c); }};
 }
 
 }  // namespace dca::cli

@@ -283,12 +283,12 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
             const auto& b = std::get<kAcc>(bound);
             const auto c = b.f.accumulate(p, b.l);
             using C = decltype(c);
-            static_assert(C::kSums <= 4 && C::kMins <= 1, "give the pair loop more slots");
-            if constexpr (C::kSums > 0) x0 += c.sum[0];
-            if constexpr (C::kSums > 1) x1 += c.sum[1];
-            if constexpr (C::kSums > 2) x2 += c.sum[2];
-            if constexpr (C::kSums > 3) x3 += c.sum[3];
-            if constexpr (C::kMins > 0) xm = std::min(xm, c.min[0]);
+            static_assert(C::kValues <= 3, "give the pair loop more slots");
+            x0 += c.on ? c.w : Real(0);
+            if constexpr (C::kValues > 0) x1 += c.on ? c.w * c.t[0] : Real(0);
+            if constexpr (C::kValues > 1) x2 += c.on ? c.w * c.t[1] : Real(0);
+            if constexpr (C::kValues > 2) x3 += c.on ? c.w * c.t[2] : Real(0);
+            xm = std::min(xm, c.on ? c.m : kBig);
           }
         }
       }
@@ -296,7 +296,7 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
       acc[0] = double(a0);
       acc[1] = double(a1s);
       if constexpr (Dim > 2) acc[2] = double(a2s);
-      const Accum<Real, 4, 1> total{{x0, x1, x2, x3}, {xm}};
+      const WeightedSums<Real, 3> total{x0, {x1, x2, x3}, xm};
       finish_forms<kSolids>(bound, it, total, acc, kForms);
       acc_out[i] = acc;
     }

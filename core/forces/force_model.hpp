@@ -12,7 +12,7 @@
 //                      -m_j s grad W (within the kernel support);
 //   dv_term(p, l):     the coefficient of v_ij (within the kernel support);
 //   dx_term(p, l):     a further coefficient of x_ij, masked by the form itself;
-//   accumulate(p, l):  per-pair sums and minima (Accum) for a per-particle finish;
+//   accumulate(p, l):  a pair's WeightedSample for a per-particle finish;
 //   finish(i, l, acc, a): the particle's acceleration, after the pair sums;
 //   begin(i):          a per-particle value l handed to the terms above;
 // and the shared quantities it needs from the pair context (kNeedsInvR,
@@ -87,13 +87,25 @@ struct PairTerms {
   DCA_INLINE Real vx() const { return dv0 * dx0 + dv1 * dx1 + dv2 * dx2; }
 };
 
-// Per-pair sums and minima a form accumulates for its finish (the loop reduces
-// them in a fixed set of slots, core/pair_loops_impl.hpp).
-template <class Real, int NSums, int NMins>
-struct Accum {
-  static constexpr int kSums = NSums, kMins = NMins;
-  std::array<Real, NSums> sum;
-  std::array<Real, NMins> min;
+// One pair's share of a masked weighted mean, which a form accumulates for its
+// finish: where `on`, the loop adds w to the weight sum, w t[k] to sum k and
+// takes the minimum of m (core/pair_loops_impl.hpp reduces them in fixed slots).
+// The loop, not the form, writes `sum += on ? w * t : 0`: that is the shape
+// whose rounding (one fused multiply-add) the results were made with.
+template <class Real, int N>
+struct WeightedSample {
+  static constexpr int kValues = N;
+  bool on;
+  Real w;
+  std::array<Real, N> t;
+  Real m;
+};
+// What the loop hands the finish: sum of w, sums of w t[k], minimum of m.
+template <class Real, int N>
+struct WeightedSums {
+  Real w;
+  std::array<Real, N> wt;
+  Real min;
 };
 
 struct NoLocal {};

@@ -177,23 +177,18 @@ struct InterfacialViscosity {
       using R = decltype(i.rhoi);
       return double(i.rhoi) < rho_max ? R(r2_max) : R(-1);
     }
-    // Tangential slip against a solid neighbour (Eq. 17): sums of w, w dv_t
-    // (slots 0-3) and the nearest solid's r^2 (min slot 0). hard: w = c / m_i,
-    // each pair's drag summed; first_layer: w = (1 - r / layer_zero)^2.
+    // Tangential slip against a solid neighbour (Eq. 17): the loop sums w and
+    // w dv_t and takes the nearest solid's r^2. hard: w = c / m_i, each pair's
+    // drag summed; first_layer: w = (1 - r / layer_zero)^2.
     template <class P, class L>
     DCA_INLINE auto accumulate(const P& p, const L& r2_in) const {
       using R = decltype(p.r2);
-      constexpr R kBig = std::numeric_limits<R>::max();
-      const bool on = p.other & (p.sj != R(0)) & (p.r2 <= r2_in);
+      WeightedSample<R, 3> a;
+      a.on = p.other & (p.sj != R(0)) & (p.r2 <= r2_in);
       const R n = (p.dv0 * p.dx0 + p.dv1 * p.dx1 + p.dv2 * p.dx2) / p.r2;
-      const R t0 = p.dv0 - n * p.dx0, t1 = p.dv1 - n * p.dx1, t2 = p.dv2 - n * p.dx2;
-      const R w = hard() ? R(coef) * p.inv_mi : pair_weight(std::sqrt(p.r2));
-      Accum<R, 4, 1> a;
-      a.sum[0] = on ? w : R(0);
-      a.sum[1] = on ? w * t0 : R(0);
-      a.sum[2] = on ? w * t1 : R(0);
-      a.sum[3] = on ? w * t2 : R(0);
-      a.min[0] = on ? p.r2 : kBig;
+      a.t = {p.dv0 - n * p.dx0, p.dv1 - n * p.dx1, p.dv2 - n * p.dx2};
+      a.w = hard() ? R(coef) * p.inv_mi : pair_weight(std::sqrt(p.r2));
+      a.m = p.r2;
       return a;
     }
     // hard: the summed drag. first_layer: the weighted mean slip, scaled by the
@@ -201,14 +196,13 @@ struct InterfacialViscosity {
     template <class I, class L, class A, class V>
     DCA_INLINE void finish(const I& i, const L&, const A& a, V& acc) const {
       using R = decltype(i.mi);
-      const R sw = a.sum[0];
       double k = 1.0;
       if (!hard())
-        k = sw > R(0) ? coef / double(i.mi) * layer_factor(std::sqrt(double(a.min[0]))) / double(sw)
-                      : 0.0;
-      acc[0] -= k * double(a.sum[1]);
-      acc[1] -= k * double(a.sum[2]);
-      if constexpr (V::RowsAtCompileTime > 2) acc[2] -= k * double(a.sum[3]);
+        k = a.w > R(0) ? coef / double(i.mi) * layer_factor(std::sqrt(double(a.min))) / double(a.w)
+                       : 0.0;
+      acc[0] -= k * double(a.wt[0]);
+      acc[1] -= k * double(a.wt[1]);
+      if constexpr (V::RowsAtCompileTime > 2) acc[2] -= k * double(a.wt[2]);
     }
   };
   Prepared prepare(const ForceContext& ctx) const {
