@@ -120,6 +120,14 @@ constexpr bool accumulates() {
     };
 }
 
+template <class G>
+constexpr bool reads_vx() {
+  if constexpr (requires { G::kReadsVx; })
+    return G::kReadsVx;
+  else
+    return false;
+}
+
 template <std::size_t N>
 constexpr std::size_t first_true(const std::array<bool, N>& a) {
   for (std::size_t k = 0; k < N; ++k)
@@ -184,7 +192,8 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
                  const PackedParticles<Dim, Real>& q, const PairLoopSetup& s,
                  std::vector<Vec<Dim>>& acc_out, const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
-  using P = PairTerms<Real, kSolids>;
+  constexpr bool kSharedVx = ((form_on<kSolids, F>() && reads_vx<F>()) || ...);
+  using P = PairTerms<Real, kSolids, kSharedVx>;
   using I = ParticleTerms<Real>;
   // What the enabled forms need from the pair context, and whether any
   // contributes to v_ij (else fv stays the literal 0 of a loop without).

@@ -59,6 +59,7 @@ struct ArtificialViscosity {
       const R value = (-R(alpha) * cbar + R(beta) * m * rhobar) * m;
       return vx < R(0) ? value : R(0);
     }
+    static constexpr bool kReadsVx = true;  // kernel_term reads p.vx()
     template <class P, class L>
     DCA_INLINE auto kernel_term(const P& p, const L&) const {
       using R = decltype(p.r2);

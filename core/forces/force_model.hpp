@@ -16,7 +16,7 @@
 //   finish(i, l, acc, a): the particle's acceleration, after the pair sums;
 //   begin(i):          a per-particle value l handed to the terms above;
 // and the shared quantities it needs from the pair context (kNeedsInvR,
-// kSharedDenominator), whether it acts only against solids (kSolidOnly), its
+// kSharedDenominator, kReadsVx), whether it acts only against solids (kSolidOnly), its
 // range (neighbour search), its solid reach (near-solid cell split), its
 // time-step limit (viscous_dt) and its exclusive group (kExclusive: at most one
 // model of a group per scene).
@@ -73,9 +73,12 @@ struct ParticleTerms {
 
 // One pair (i, j), computed once and read by every enabled form. kSolids: the
 // cell has a solid within the solid reach (else solid-only forms are compiled out).
-template <class Real, bool kSolidsIn>
+template <class Real, bool kSolidsIn, bool kSharedVxIn = false>
 struct PairTerms {
   static constexpr bool kSolids = kSolidsIn;
+  // Whether an enabled form's kernel term reads vx() (the artificial
+  // viscosity): a form that also needs v_ij . x_ij then shares that value.
+  static constexpr bool kSharedVx = kSharedVxIn;
   Real mi, inv_mi, rhoi, pri, pwi;  // particle i (ParticleTerms)
   Real dx0, dx1, dx2, r2;           // x_ij, r^2
   Real dv0, dv1, dv2;               // v_ij

@@ -185,7 +185,15 @@ struct InterfacialViscosity {
       using R = decltype(p.r2);
       WeightedSample<R, 3> a;
       a.on = p.other & (p.sj != R(0)) & (p.r2 <= r2_in);
-      const R n = (p.dv0 * p.dx0 + p.dv1 * p.dx1 + p.dv2 * p.dx2) / p.r2;
+      // v_ij . x_ij: the artificial viscosity's where it is on (one value per
+      // pair); else this form's own, with the product order that the results
+      // were made with pinned (the compiler would fuse the other product).
+      R vx;
+      if constexpr (P::kSharedVx)
+        vx = p.vx();
+      else
+        vx = std::fma(p.dv1, p.dx1, p.dv0 * p.dx0) + p.dv2 * p.dx2;
+      const R n = vx / p.r2;
       a.t = {p.dv0 - n * p.dx0, p.dv1 - n * p.dx1, p.dv2 - n * p.dx2};
       a.w = hard() ? R(coef) * p.inv_mi : pair_weight(std::sqrt(p.r2));
       a.m = p.r2;
