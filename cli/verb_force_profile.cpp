@@ -18,17 +18,10 @@ int cmd_force_profile(const std::string& path, const std::vector<std::string>& s
                       const Common& c) {
   dca::core::Scene scene = dca::core::load_scene(path, sets);
   if (!scene.forces.pair_force) throw std::invalid_argument("the scene has no pair_force");
-  dca::core::PairLaw law = scene.forces.pair_force->law;
   const double L0 = scene.resolution.L0, h = scene.resolution.h();
   const double alpha1 = scene.forces.pair_force->strengths.alpha1;
-  std::visit(
-      [&](auto& l) {
-        if constexpr (!std::is_same_v<std::decay_t<decltype(l)>, dca::core::NoPairForce>) {
-          l.dim = 2;
-          l.prepare(h, L0);
-        }
-      },
-      law);
+  const dca::core::PreparedPairLaw law =
+      dca::core::prepare_law(scene.forces.pair_force->law, h, L0, 2);
   const auto fp = dca::core::force_profile(law);
   const double per_alpha_gamma = dca::core::mean_field_gamma_per_alpha(law, L0);
   const double virial = dca::core::mean_field_virial_per_alpha(law, L0);

@@ -43,15 +43,17 @@ int cmd_params(const Common& c) {
   print_params<KernelSpec>("kernel", out, t);
   print_params<NumericsSpec>("numerics", out, t);
   print_params<StabilitySpec>("stability", out, t);
-  print_params<MonaghanViscosity>("forces.artificial_viscosity", out, t);
-  print_params<MorrisViscosity>("forces.laminar_viscosity", out, t);
-  print_params<InterfacialViscosity>("forces.interfacial_viscosity", out, t);
-  print_params<PairStrengthParams>("forces.pair_force", out, t);
-  print_params<TartakovskyPanchenko>("forces.pair_force[law=tartakovsky_panchenko]", out, t);
-  print_params<PaperPotential>("forces.pair_force[law=paper_potential]", out, t);
-  print_params<LiuMeakinHuang>("forces.pair_force[law=liu_meakin_huang]", out, t);
-  print_params<Gravity>("forces.gravity", out, t);
-  print_params<MonaghanKajtarWall>("forces.wall_repulsion", out, t);
+  // The force models of the list (core/forces/force_models.hpp), each its tables.
+  ForceModels::for_each([&]<class E>() {
+    using M = typename E::Model;
+    auto table = [&]<class T>(const std::string& section) {
+      print_params<T>(section.c_str(), out, t);
+    };
+    if constexpr (requires { M::for_each_table(table); })
+      M::for_each_table(table);
+    else
+      table.template operator()<M>("forces." + std::string(M::kKey));
+  });
   print_params<SubstrateSpec>("substrate", out, t);
   print_params<TimeSpec>("time", out, t);
   for_each_probe([&](auto tag) {
