@@ -64,6 +64,9 @@ struct EnumField {
     return k.substr(k.rfind('.') + 1);
   }
 };
+// Clang before 17 deduces no aggregate's template arguments (C++20 P1816).
+template <class M, class E, std::size_t N>
+EnumField(const EnumOption<E, N>*, E M::*) -> EnumField<M, E, N>;
 
 // Particle i's quantities, the same for each of its pairs.
 template <class Real>
