@@ -35,6 +35,7 @@ add_library(dca_core
   simulation_probes.cpp
   simulation_solids.cpp
   simulation_guards.cpp
+  wall_frame.cpp
   run.cpp
   vtk_writer.cpp)
 target_link_libraries(dca_core PUBLIC dca_core_headers dca_version OpenMP::OpenMP_CXX)

@@ -20,15 +20,37 @@ namespace dca::core {
 // then one contiguous index range. Half-radius cells (k = 2) cover 6.25 r^2
 // around a particle instead of 9 r^2, so fewer of the candidates tested lie
 // beyond the radius.
+//
+// Periodic along x (set_periodic_x): the grid's x cells tile the period
+// exactly (a whole number of cells, each at least radius / k wide), and a window
+// that runs past either end wraps around. The wrapped part is its own range
+// whose particles are seen at their image x + shift (shift = -+ period): a pair
+// loop compares x_i - shift with x_j. Positions must lie in [lo, lo + period).
 template <int Dim>
 class CellList {
  public:
   using V = Vec<Dim>;
   using IVec = Eigen::Matrix<long, Dim, 1>;
-  using Range = std::pair<std::uint32_t, std::uint32_t>;
+  // Particles [first, second), seen at x + shift along x (0 unless wrapped).
+  struct Range {
+    std::uint32_t first = 0, second = 0;
+    double shift = 0.0;
+  };
   static constexpr int kMaxK = 2;
-  static constexpr int kMaxRanges = Dim == 1 ? 1 : (Dim == 2 ? 2 * kMaxK + 1 : 25);
+  // A periodic window splits each row in two.
+  static constexpr int kMaxRanges = 2 * (Dim == 1 ? 1 : (Dim == 2 ? 2 * kMaxK + 1 : 25));
   using Ranges = std::array<Range, kMaxRanges>;
+
+  // Periodic along x over [lo, hi); the next build() applies it.
+  void set_periodic_x(double lo, double hi) {
+    periodic_ = true;
+    x_lo_ = lo;
+    period_ = hi - lo;
+  }
+  bool periodic() const { return periodic_; }
+  double period() const { return period_; }
+  // Fewest cells the period must hold so that a window never meets a cell twice.
+  static int min_periodic_cells(int cells_per_radius) { return 2 * cells_per_radius + 1; }
 
   // Throws std::length_error when the particle cloud is too spread out for a
   // grid (a particle escaped); callers check the domain before.
@@ -40,6 +62,7 @@ class CellList {
     // Cells a hair wider than radius / k: floor() of a rounded coordinate can
     // then never put two points closer than the radius k + 1 cells apart.
     inv_cell_ = k_ / (radius * (1.0 + 1e-9));
+    inv_cell_axis_ = V::Constant(inv_cell_);
     const std::size_t n = p.size();
     V lo = V::Constant(0.0), hi = V::Constant(0.0);
     if (n > 0) {
@@ -51,9 +74,19 @@ class CellList {
       }
     }
     origin_ = lo;
+    if (periodic_) {
+      // Whole cells over the period, none narrower than radius / k.
+      const long nx = static_cast<long>(std::floor(period_ * inv_cell_));
+      if (nx < min_periodic_cells(k_))
+        throw std::invalid_argument("periodic x: the period holds fewer than 2k+1 cells");
+      origin_[0] = x_lo_;
+      inv_cell_axis_[0] = static_cast<double>(nx) / period_;
+    }
     long total = 1;
     for (int d = 0; d < Dim; ++d) {
-      dims_[d] = static_cast<long>(std::floor((hi[d] - lo[d]) * inv_cell_)) + 1;
+      dims_[d] = (periodic_ && d == 0)
+                     ? static_cast<long>(std::floor(period_ * inv_cell_axis_[0] + 0.5))
+                     : static_cast<long>(std::floor((hi[d] - lo[d]) * inv_cell_)) + 1;
       total *= dims_[d];
       if (total > static_cast<long>(16 * n + (1 << 20)))
         throw std::length_error("cell grid too large: particles are spread over too wide a domain");
@@ -76,7 +109,9 @@ class CellList {
   const V& origin() const { return origin_; }
   long cell_count() const { return static_cast<long>(cell_start_.size()) - 1; }
   // Particles [first, second) lie in cell c.
-  Range cell_range(long c) const { return {cell_start_[c], cell_start_[c + 1]}; }
+  std::pair<std::uint32_t, std::uint32_t> cell_range(long c) const {
+    return {cell_start_[c], cell_start_[c + 1]};
+  }
 
   // The contiguous index ranges (one per row of the window) that hold every
   // particle within the radius of any point of cell c; returns how many.
@@ -92,23 +127,32 @@ class CellList {
   // Width of one cell (a hair over radius / k).
   double cell_width() const { return 1.0 / inv_cell_; }
 
-  // Calls f(begin, end) for each contiguous index range that may hold
-  // neighbours of a point at xi.
+  // Calls f(begin, end, xs) for each contiguous index range that may hold
+  // neighbours of a point at xi; xs is xi seen from that range (xi - shift), so
+  // that xs - x_j is the pair's separation.
   template <class F>
   void for_each_range(const V& xi, F&& f) const {
     Ranges r;
     const int n = window_ranges(cell_coord(xi), r, k_);
-    for (int k = 0; k < n; ++k) f(r[k].first, r[k].second);
+    for (int k = 0; k < n; ++k) {
+      V xs = xi;
+      xs[0] -= r[k].shift;
+      f(r[k].first, r[k].second, xs);
+    }
+  }
+  // x wrapped into the period (unchanged where not periodic).
+  double wrap_x(double x) const {
+    if (!periodic_) return x;
+    return x - period_ * std::floor((x - x_lo_) / period_);
   }
 
   // Calls f(j, r2) for every particle j (including i itself) within the radius.
   template <class F>
   void for_each_neighbour(const Particles<Dim>& p, std::size_t i, F&& f) const {
-    const V xi = p.x[i];
     const double r2max = radius_ * radius_;
-    for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+    for_each_range(p.x[i], [&](std::uint32_t b, std::uint32_t e, const V& xs) {
       for (std::uint32_t j = b; j < e; ++j) {
-        const double r2 = (xi - p.x[j]).squaredNorm();
+        const double r2 = (xs - p.x[j]).squaredNorm();
         if (r2 < r2max) f(j, r2);
       }
     });
@@ -130,9 +174,23 @@ class CellList {
     if constexpr (Dim == 1) {
       out[n++] = {cell_start_[lo[0]], cell_start_[hi[0] + 1]};
     } else if constexpr (Dim == 2) {
+      // Periodic x: the cells past an end are those at the other end, at the image
+      // shift -period (left of the grid) or +period (right of it).
+      long x0 = lo[0], x1 = hi[0];
+      bool wrap_left = false, wrap_right = false;
+      if (periodic_) {
+        x0 = c[0] - w, x1 = c[0] + w;
+        wrap_left = x0<0, wrap_right = x1> dims_[0] - 1;
+        x0 = std::max<long>(x0, 0), x1 = std::min<long>(x1, dims_[0] - 1);
+      }
       for (long y = lo[1]; y <= hi[1]; ++y) {
         const long row = y * dims_[0];
-        out[n++] = {cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]};
+        out[n++] = {cell_start_[row + x0], cell_start_[row + x1 + 1], 0.0};
+        if (wrap_left)
+          out[n++] = {cell_start_[row + dims_[0] + (c[0] - w)], cell_start_[row + dims_[0]],
+                      -period_};
+        if (wrap_right)
+          out[n++] = {cell_start_[row], cell_start_[row + (c[0] + w - dims_[0]) + 1], period_};
       }
     } else {
       for (long z = lo[2]; z <= hi[2]; ++z)
@@ -146,7 +204,7 @@ class CellList {
   IVec cell_coord(const V& xi) const {
     IVec c;
     for (int d = 0; d < Dim; ++d)
-      c[d] = std::clamp(static_cast<long>(std::floor((xi[d] - origin_[d]) * inv_cell_)), 0L,
+      c[d] = std::clamp(static_cast<long>(std::floor((xi[d] - origin_[d]) * inv_cell_axis_[d])), 0L,
                         dims_[d] - 1);
     return c;
   }
@@ -157,6 +215,9 @@ class CellList {
   }
 
   double radius_ = 0.0, inv_cell_ = 0.0;
+  V inv_cell_axis_ = V::Zero();  // inv_cell_, but the period's own along a periodic x
+  bool periodic_ = false;
+  double x_lo_ = 0.0, period_ = 0.0;
   int k_ = 2;
   V origin_ = V::Zero();
   IVec dims_ = IVec::Ones();

@@ -21,6 +21,10 @@ struct PackedParticles {
   // solids_before[i]: solids among particles [0, i), so that a neighbour range
   // [b, e) holds solids_before[e] - solids_before[b] of them.
   std::vector<std::uint32_t> solids_before;
+  // Wall normal and depth of each solid (core/wall_frame.hpp), packed only for
+  // a scene whose wall model needs them (pack_wall_frame); else empty.
+  std::array<std::vector<Real>, Dim> wn;
+  std::vector<Real> wd;
   Vec<Dim> origin = Vec<Dim>::Zero();
   bool solids_in(std::uint32_t b, std::uint32_t e) const {
     return solids_before[e] != solids_before[b];
@@ -53,6 +57,18 @@ struct PackedParticles {
     solids_before[0] = 0;
     for (std::size_t i = 0; i < n; ++i)
       solids_before[i + 1] = solids_before[i] + (p.phase[i] == Phase::solid);
+  }
+  // By particle id (normal, depth): after every sort.
+  template <class Frames>
+  void pack_wall_frame(const Particles<Dim>& p, const Frames& f) {
+    const std::size_t n = p.size();
+    for (int d = 0; d < Dim; ++d) wn[d].assign(n + kPad, Real(0));
+    wd.assign(n + kPad, Real(0));
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t id = p.id[i];
+      for (int d = 0; d < Dim; ++d) wn[d][i] = static_cast<Real>(f.normal[id][d]);
+      wd[i] = static_cast<Real>(f.depth[id]);
+    }
   }
   // Density and pressure terms: after the density and the EOS.
   void pack_pressure(const Particles<Dim>& p) {

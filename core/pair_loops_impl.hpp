@@ -56,9 +56,10 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
         // for wrap-around and gathers where it could load contiguously. The range
         // is rounded up to whole vectors; lanes past its end are masked (j < e).
         const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
+        const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
 #pragma omp simd reduction(+ : sum)
         for (long j = b; j < e_pad; ++j) {
-          const Real dx0 = xi0 - X0[j], dx1 = xi1 - X1[j];
+          const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
           Real r2 = dx0 * dx0 + dx1 * dx1;
           if constexpr (Dim > 2) {
             const Real dx2 = xi2 - X2[j];
@@ -193,6 +194,7 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
                  std::vector<Vec<Dim>>& acc_out, const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
   constexpr bool kSharedVx = ((form_on<kSolids, F>() && reads_vx<F>()) || ...);
+  constexpr bool kWallFrame = kSolids && ((form_on<kSolids, F>() && needs_wall_frame<F>()) || ...);
   using P = PairTerms<Real, kSolids, kSharedVx>;
   using I = ParticleTerms<Real>;
   // What the enabled forms need from the pair context, and whether any
@@ -224,6 +226,10 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
   const Real* RHO = q.rho.data();
   const Real* PR = q.pr.data();
   const Real* SOL = q.solid.data();
+  const Real* WN0 = q.wn[0].data();
+  const Real* WN1 = q.wn[1].data();
+  const Real* WN2 = q.wn[Dim - 1].data();
+  const Real* WD = q.wd.data();
   const long ncell = static_cast<long>(list.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(s.threads)
   for (long k = 0; k < ncell; ++k) {
@@ -249,9 +255,10 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
         // for wrap-around and gathers where it could load contiguously. The range
         // is rounded up to whole vectors; lanes past its end are masked (j < e).
         const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
+        const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
 #pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
         for (long j = b; j < e_pad; ++j) {
-          const Real dx0 = xi0 - X0[j], dx1 = xi1 - X1[j];
+          const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
           const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
           const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
           const bool other = (j < e) & (r2 > Real(0));
@@ -275,8 +282,14 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
           } else if constexpr (kDen) {
             inv_den = Real(1) / den;
           }
-          const P p{mi,    inv_mi, rhoi, pri,    pwi,   dx0, dx1, dx2,    r2, dv0,   dv1,    dv2,
-                    other, sj,     mj,   RHO[j], PR[j], gw,  h,   rhobar, r,  inv_r, inv_den};
+          Real wn0 = 0, wn1 = 0, wn2 = 0, wd = 0;
+          if constexpr (kWallFrame) {
+            wn0 = WN0[j], wn1 = WN1[j], wd = WD[j];
+            if constexpr (Dim > 2) wn2 = WN2[j];
+          }
+          const P p{mi,  inv_mi, rhoi, pri,   pwi,     dx0, dx1,    dx2,   r2,
+                    dv0, dv1,    dv2,  other, sj,      mj,  RHO[j], PR[j], gw,
+                    h,   rhobar, r,    inv_r, inv_den, wn0, wn1,    wn2,   wd};
           // -0 + x is x exactly (and folds away), so the first term sets s.
           Real sp = Real(-0.0), fv = kDv ? Real(-0.0) : Real(0);
           kernel_terms<kSolids>(bound, p, sp, fv, kForms);

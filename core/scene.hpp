@@ -118,6 +118,9 @@ struct Block {
   std::array<double, 3> origin{0, 0, 0};
   std::array<int, 3> cells{1, 1, 1};
   std::array<double, 3> velocity{0, 0, 0};
+  // Given by size (m per axis; cells = size / L0) rather than by cells: written
+  // back as given, so that --set resolution.L0 keeps the physical scene.
+  std::optional<std::array<double, 2>> size;
   double start_time = 0;  // a solid block rests until then, then moves at velocity
   double ramp = 0;        // ... reached linearly over this time after start_time
 };
@@ -223,6 +226,8 @@ struct Scene {
   std::optional<SteadySpec> steady;
   VtkSpec vtk = with_defaults<VtkSpec>();
   double domain_margin = 10.0;  // particles farther than this many extents escape
+  // Periodic along x over [lo, hi) (m): no free ends; every block within it.
+  std::optional<std::array<double, 2>> periodic_x;
   StabilitySpec stability = with_defaults<StabilitySpec>();
   // Liquid particles start displaced by up to jitter * L0 per axis (uniform, a
   // fixed function of seed and particle index): repeats of a study differ

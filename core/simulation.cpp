@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <string>
 
@@ -50,6 +51,7 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   setup_.threads = threads();
   prepare_forces();
   build_particles();
+  if (scene.periodic_x) set_periodic_x(*scene.periodic_x);
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
 
@@ -127,6 +129,25 @@ void Simulation<Dim>::prepare_forces() {
                 [&](const auto& f) { search_radius_ = std::max(search_radius_, form_range(f)); });
 }
 
+// The period must hold 2k+1 cells of radius / k (k = cells_per_radius), so
+// that a pair is seen once, through its nearest image.
+template <int Dim>
+void Simulation<Dim>::set_periodic_x(const std::array<double, 2>& x) {
+  const int k = static_cast<int>(scene_.numerics.cells_per_radius);
+  const double period = x[1] - x[0];
+  const double need = CellList<Dim>::min_periodic_cells(k) * search_radius_ * (1.0 + 1e-9) / k;
+  if (period < need) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "period %.6g m is too short for the neighbour search radius %.6g m: allowed "
+                  ">= %.6g m (%d / %d radii at numerics.cells_per_radius = %d)",
+                  period, search_radius_, need, CellList<Dim>::min_periodic_cells(k), k, k);
+    throw SceneError("/geometry/periodic_x", buf);
+  }
+  cells_.set_periodic_x(x[0], x[1]);
+  for (auto& xi : p_.x) xi[0] = cells_.wrap_x(xi[0]);  // jittered particles at an end
+}
+
 template <int Dim>
 int Simulation<Dim>::threads() const {
   return scene_.threads ? static_cast<int>(scene_.threads) : omp_get_max_threads();
@@ -150,6 +171,7 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   // in or out the same way as in the probes and the tests' brute-force sums
   // (shifted coordinates round such a tie differently: a 1e-5 density jump).
   q.pack_kinematics(p_, std::is_same_v<Real, float> ? cells_.origin() : V::Zero());
+  if (!wall_frames_.depth.empty()) q.pack_wall_frame(p_, wall_frames_);
   times_.neighbours += seconds_since(t0);
   t0 = Clock::now();
   if (density) density_loop(cells_, q, setup_, p_.rho);
@@ -208,9 +230,9 @@ void Simulation<Dim>::kernel_sum(Weight weight, std::vector<double>& out) {
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i];
     double sum = 0;
-    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e, const V& xs) {
       for (std::uint32_t j = b; j < e; ++j) {
-        const double r2 = (xi - p_.x[j]).squaredNorm();
+        const double r2 = (xs - p_.x[j]).squaredNorm();
         if (r2 < rc2) sum += weight(j) * kernel_.w(r2);
       }
     });
@@ -227,9 +249,9 @@ void Simulation<Dim>::advance_density(double dt) {
   for (long i = 0; i < n; ++i) {
     const V xi = p_.x[i], vi = p_.v[i];
     double rate = 0;
-    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+    cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e, const V& xs) {
       for (std::uint32_t j = b; j < e; ++j) {
-        const V dx = xi - p_.x[j];
+        const V dx = xs - p_.x[j];
         const double r2 = dx.squaredNorm();
         if (r2 < rc2 && r2 > 0.0)
           rate += p_.m[j] * kernel_.dwdr_over_r(r2) * (vi - p_.v[j]).dot(dx);
@@ -276,6 +298,8 @@ bool Simulation<Dim>::step() {
     if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
     p_.x[i] += dt_ * p_.v[i];  // solids move with their prescribed velocity
   }
+  if (cells_.periodic())
+    for (long i = 0; i < n; ++i) p_.x[i][0] = cells_.wrap_x(p_.x[i][0]);
   // Positions must be finite and inside before the grid is built on them.
   const bool inside = check_state(fail_reason_, fail_detail_);
   times_.integration += seconds_since(t0);

@@ -18,6 +18,7 @@
 #include "core/probes/tube_probe.hpp"
 #include "core/run_result.hpp"
 #include "core/scene.hpp"
+#include "core/wall_frame.hpp"
 
 namespace dca::core {
 
@@ -52,6 +53,8 @@ class Simulation {
   double dt() const { return dt_; }
   TimeStepLimits dt_limits() const;
   const Particles<Dim>& particles() const { return p_; }
+  // Each solid's wall normal and depth, where a wall model needs them (else empty).
+  const WallFrames<Dim>& wall_frames() const { return wall_frames_; }
   Particles<Dim>& particles() { return p_; }
   const Scene& scene() const { return scene_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -81,6 +84,7 @@ class Simulation {
 
  private:
   void build_particles();
+  void set_periodic_x(const std::array<double, 2>& x);
   void prepare_forces();
   void compute_pressure();
   void advance_density(double dt);
@@ -128,6 +132,7 @@ class Simulation {
     V lo_now() const { return lo + offset; }
     V hi_now() const { return hi + offset; }
   };
+  WallFrames<Dim> wall_frames_;  // by id, where a wall model needs them (else empty)
   std::vector<SolidRegion> solids_;
   std::vector<std::string> warnings_;
   // Extremes over the steps so far (stability guards and the run's diagnostics).

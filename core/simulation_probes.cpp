@@ -37,9 +37,9 @@ void Simulation<Dim>::compute_virial_pressure() {
           for (long i = 0; i < n; ++i) {
             const V xi = p_.x[i];
             double w = 0;
-            cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e) {
+            cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e, const V& xs) {
               for (std::uint32_t j = b; j < e; ++j) {
-                const double r2 = (xi - p_.x[j]).squaredNorm();
+                const double r2 = (xs - p_.x[j]).squaredNorm();
                 if (r2 == 0.0 || r2 >= rf2) continue;
                 const double r = std::sqrt(r2);
                 w += alpha_.of(p_.phase[i], p_.phase[j]) * law.f(r) * r;

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/simulation.hpp"
+#include "core/wall_frame.hpp"
 
 namespace dca::core {
 namespace {
@@ -88,6 +89,10 @@ void Simulation<Dim>::build_particles() {
     }
   }
   if (p_.size() == 0) throw SceneError("/geometry/blocks", "the scene has no particles");
+  bool frames = false;
+  for_each_form(forces_,
+                [&](const auto& f) { frames |= needs_wall_frame<std::decay_t<decltype(f)>>(); });
+  if (frames) wall_frames_ = dca::core::wall_frames<Dim>(blocks, L0, search_radius_, p_);
 }
 
 // A solid block with a start time rests until then; from the step that reaches

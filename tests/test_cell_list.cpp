@@ -271,3 +271,48 @@ TEST_CASE("Particles: permute reorders every field together", "[neighbours]") {
     }
   }
 }
+
+TEST_CASE("CellList: a periodic x finds every pair through its nearest image, once",
+          "[neighbours]") {
+  // Periods from the shortest allowed (2k+1 cells) to many cells; each pair's
+  // separation is the minimum image, and the ranges cover every neighbour once.
+  const double radius = 1.0;
+  for (int k : {1, 2}) {
+    for (double period : {3.0 * radius, 3.7 * radius, 11.3 * radius}) {
+      if (period < CellList<2>::min_periodic_cells(k) * radius * (1 + 1e-9) / k) continue;
+      CAPTURE(k, period);
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> ux(0.0, period), uy(0.0, 4.0);
+      Particles<2> p;
+      for (int i = 0; i < 400; ++i)
+        p.add({ux(rng), uy(rng)}, dca::core::Vec<2>::Zero(), 1.0, Phase::liquid);
+      Pairs expected;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < p.size(); ++j) {
+          dca::core::Vec<2> dx = p.x[i] - p.x[j];
+          dx[0] -= period * std::round(dx[0] / period);
+          if (dx.squaredNorm() < radius * radius) expected.insert({p.id[i], p.id[j]});
+        }
+      CellList<2> cl;
+      cl.set_periodic_x(0.0, period);
+      cl.build(p, radius, k);
+      Pairs found;
+      std::size_t visits = 0;
+      bool image_ok = true;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        cl.for_each_neighbour(p, i, [&](std::uint32_t j, double r2) {
+          ++visits;
+          dca::core::Vec<2> dx = p.x[i] - p.x[j];
+          dx[0] -= period * std::round(dx[0] / period);
+          image_ok = image_ok && std::abs(r2 - dx.squaredNorm()) <= 1e-12;
+          found.insert({p.id[i], p.id[j]});
+        });
+      CHECK(image_ok);
+      CHECK(visits == found.size());
+      CHECK((found == expected));
+      // Positions leaving the period come back into it.
+      CHECK(cl.wrap_x(period + 0.25) == Approx(0.25));
+      CHECK(cl.wrap_x(-0.25) == Approx(period - 0.25));
+    }
+  }
+}

@@ -35,6 +35,7 @@ struct RefContext {
   const Particles<2>& p;
   ForceContext ctx;
   double h, rc, sigma;
+  const WallFrames<2>* frames;  // the run's wall normals and depths (navier wall)
   double gw(double r2) const { return -2.0 / (h * h) * sigma * std::exp(-r2 / (h * h)); }
 };
 
@@ -87,14 +88,22 @@ struct Reference<ArtificialViscosity> {  // Eqs. 10-12
 };
 
 template <>
-struct Reference<LaminarViscosity> {  // Morris et al. (1997), Eq. 8
+struct Reference<LaminarViscosity> {  // Morris et al. (1997), Eq. 8 (and Sec. 3.3: navier)
   std::optional<LaminarViscosity> m;
   void begin(const RefContext&, std::size_t, Vec<2>&) {}
   void pair(const RefContext& c, const RefPair& q, Vec<2>& a) {
     if (!m || q.r2 >= c.rc * c.rc || (q.solid && m->solid_pairs == 0)) return;
     const auto& p = c.p;
     const double h = c.h;
-    a += p.m[q.j] * 2.0 * c.s.material.eta / (p.rho[q.i] * p.rho[q.j]) * c.gw(q.r2) * q.r2 /
+    // navier: the wall particle carries v_j - U = (v_i - U)(Ls - d_j)/(Ls + d_i).
+    double f = 1.0;
+    if (q.solid && m->wall == ViscousWall::navier) {
+      const Vec<2> n = c.frames->normal[p.id[q.j]];
+      const double dj = c.frames->depth[p.id[q.j]];
+      const double di = std::max(q.dx.dot(n) - dj, m->min_distance_over_L0 * c.s.resolution.L0);
+      if (n.squaredNorm() > 0) f = (di + dj) / (m->slip_length + di);
+    }
+    a += f * p.m[q.j] * 2.0 * c.s.material.eta / (p.rho[q.i] * p.rho[q.j]) * c.gw(q.r2) * q.r2 /
          (q.r2 + 0.01 * h * h) * q.dv;
   }
   void finish(const RefContext&, std::size_t, Vec<2>&) {}
@@ -180,7 +189,7 @@ std::vector<Vec<2>> reference_accelerations(const Simulation<2>& sim) {
   const Scene& s = sim.scene();
   const auto& p = sim.particles();
   const double h = s.resolution.h();
-  RefContext c{s, p, {}, h, s.kernel.cutoff_over_h * h, 1.0 / (M_PI * h * h)};
+  RefContext c{s, p, {}, h, s.kernel.cutoff_over_h * h, 1.0 / (M_PI * h * h), &sim.wall_frames()};
   c.ctx.dim = 2;
   c.ctx.h = h;
   c.ctx.L0 = s.resolution.L0;
@@ -199,12 +208,12 @@ std::vector<Vec<2>> reference_accelerations(const Simulation<2>& sim) {
     Vec<2> a = Vec<2>::Zero();
     std::apply([&](auto&... r) { (r.begin(c, i, a), ...); }, refs);
     for (std::size_t j = 0; j < p.size(); ++j) {
-      const RefPair q{i,
-                      j,
-                      p.x[i] - p.x[j],
-                      p.v[i] - p.v[j],
-                      (p.x[i] - p.x[j]).squaredNorm(),
-                      p.phase[j] == Phase::solid};
+      Vec<2> dx = p.x[i] - p.x[j];
+      if (s.periodic_x) {  // the nearest image along a periodic x
+        const double period = (*s.periodic_x)[1] - (*s.periodic_x)[0];
+        dx[0] -= period * std::round(dx[0] / period);
+      }
+      const RefPair q{i, j, dx, p.v[i] - p.v[j], dx.squaredNorm(), p.phase[j] == Phase::solid};
       if (q.r2 == 0.0) continue;
       std::apply([&](auto&... r) { (r.pair(c, q, a), ...); }, refs);
     }
@@ -287,6 +296,17 @@ TEST_CASE(
     "[pair_loops]") {
   Scene s = scene_from("slip_couette_coarse.json",
                        {"forces.interfacial_viscosity.weight=hard", "forces.pressure.wall=mirror"});
+  check_scene(s, 10);
+}
+
+TEST_CASE(
+    "PairLoops: periodic channel (navier wall, pair force, wall repulsion) equals brute force",
+    "[pair_loops]") {
+  // Coarse and short along x, so that many pairs meet through the period.
+  Scene s = scene_from("slip_couette_periodic_tube_forces.json",
+                       {"resolution.L0=5e-5", "slip_length=5e-5", "geometry.jitter=0.2"});
+  s.periodic_x = std::array<double, 2>{0.0, 0.0015};
+  for (auto& b : s.blocks) b.cells[0] = 30, b.size.reset();
   check_scene(s, 10);
 }
 

@@ -32,7 +32,15 @@ TEST_CASE("Probes: each registered probe parses, round-trips and is built", "[pr
     CHECK(others == 0);
     const json back = scene_to_json(s);
     REQUIRE(back["probes"].size() == 1);
-    CHECK(back["probes"][key].size() == Spec::kParams.size());
+    // Every parameter, but those a spec writes only when set (its written()).
+    std::size_t written = 0;
+    for (const auto& param : Spec::kParams) {
+      if constexpr (requires { s.probe<Spec>()->written(param.name); })
+        written += s.probe<Spec>()->written(param.name);
+      else
+        ++written;
+    }
+    CHECK(back["probes"][key].size() == written);
     CHECK(scene_to_json(parse_scene(back)) == back);
     const auto probe = make_probe<2>(s);
     REQUIRE(probe);

@@ -178,6 +178,38 @@ TEST_CASE("parse_scene: bad inputs name their JSON path", "[scene][errors]") {
        "/geometry/blocks", "non-empty array"},
       {"block without cells", [](json& j) { j["geometry"]["blocks"][0].erase("cells"); },
        "/geometry/blocks/0/cells", "required"},
+      // Blocks by size and the periodic axis.
+      {"block with cells and size",
+       [](json& j) {
+         j["geometry"]["blocks"][0]["size"] = {1e-4, 1e-4};
+       },
+       "/geometry/blocks/0/size", "not both"},
+      {"size not a whole number of L0",
+       [](json& j) {
+         j["geometry"]["blocks"][0].erase("cells");
+         j["geometry"]["blocks"][0]["size"] = {1.3e-4, 1e-4};
+       },
+       "/geometry/blocks/0/size/0", "whole number"},
+      {"block straddling the period",
+       [](json& j) {
+         j["geometry"]["periodic_x"] = {0.0, 5e-5};
+       },
+       "/geometry/blocks/0", "across the period"},
+      {"period the wrong way round",
+       [](json& j) {
+         j["geometry"]["periodic_x"] = {1e-3, 0.0};
+       },
+       "/geometry/periodic_x", "x_hi > x_lo"},
+      {"negative wall slip length",
+       [](json& j) {
+         j["forces"]["laminar_viscosity"] = {{"wall", "navier"}, {"slip_length", -1e-5}};
+       },
+       "/forces/laminar_viscosity/slip_length", "allowed"},
+      {"navier wall without solid pairs",
+       [](json& j) {
+         j["forces"]["laminar_viscosity"] = {{"wall", "navier"}, {"solid_pairs", 0}};
+       },
+       "/forces/laminar_viscosity/solid_pairs", "navier"},
       // Unknown names.
       {"unknown pair law", [](json& j) { j["forces"]["pair_force"]["law"] = "lennard_jones"; },
        "/forces/pair_force/law", "unknown law"},
@@ -211,6 +243,18 @@ TEST_CASE("parse_scene: bad inputs name their JSON path", "[scene][errors]") {
     // The message starts with the path, so a user sees where without the field.
     CHECK(std::string(e.what()).rfind(std::string(c.path) + ": ", 0) == 0);
   }
+}
+
+TEST_CASE("Simulation: a period too short for the neighbour search is a SceneError",
+          "[scene][errors]") {
+  json j = base_scene();
+  // 4 cells of the default 25 um over a 0.1 mm period: the search radius is 9 L0.
+  j["geometry"]["periodic_x"] = {0.0, 1e-4};
+  const dca::core::Scene s = dca::core::parse_scene(j);
+  const SceneError e = scene_error_of([&] { dca::core::Simulation<2> sim(s); });
+  CAPTURE(e.what());
+  CHECK(e.path() == "/geometry/periodic_x");
+  CHECK(std::string(e.what()).find("too short") != std::string::npos);
 }
 
 TEST_CASE("parse_scene: a top-level value that is not an object", "[scene][errors]") {

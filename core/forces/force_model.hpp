@@ -16,7 +16,8 @@
 //   finish(i, l, acc, a): the particle's acceleration, after the pair sums;
 //   begin(i):          a per-particle value l handed to the terms above;
 // and the shared quantities it needs from the pair context (kNeedsInvR,
-// kSharedDenominator, kReadsVx), whether it acts only against solids (kSolidOnly), its
+// kSharedDenominator, kReadsVx, kNeedsWallFrame), whether it acts only against solids
+// (kSolidOnly), its
 // range (neighbour search), its solid reach (near-solid cell split), its
 // time-step limit (viscous_dt) and its exclusive group (kExclusive: at most one
 // model of a group per scene).
@@ -90,6 +91,7 @@ struct PairTerms {
   Real gw;                          // grad_i W_ij / x_ij
   Real h, rhobar;                   // smoothing length, (rho_i + rho_j) / 2
   Real r, inv_r, inv_den;           // |x_ij|, 1/r and 1/denominator when needed
+  Real wn0, wn1, wn2, wd;           // solid j's wall normal and depth, where a form needs them
   DCA_INLINE Real vx() const { return dv0 * dx0 + dv1 * dx1 + dv2 * dx2; }
 };
 
@@ -151,6 +153,13 @@ template <class F>
 constexpr bool solid_only() {
   if constexpr (requires { F::kSolidOnly; })
     return F::kSolidOnly;
+  else
+    return false;
+}
+template <class F>
+constexpr bool needs_wall_frame() {
+  if constexpr (requires { F::kNeedsWallFrame; })
+    return F::kNeedsWallFrame;
   else
     return false;
 }

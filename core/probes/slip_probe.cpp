@@ -1,9 +1,63 @@
 #include "core/probes/slip_probe.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 namespace dca::core {
+
+namespace {
+
+// Poiseuille: least squares u = c0 + c1 d + c2 d^2, d = y - ym, and each wall's
+// Navier slip length from u and du/dy at its surface.
+SlipMeasurement fit_parabola(const Particles<2>& p, SlipMeasurement m, double xc, double half,
+                             double y0, double y1, double L0, const SlipWalls& w) {
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atu = Eigen::Vector3d::Zero();
+  double fb = 0, nb = 0, ft = 0, nt = 0, n = 0;
+  const double ym = 0.5 * (w.y_bottom + w.y_top), hh = 0.5 * (w.y_top - w.y_bottom);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid || std::abs(p.x[i][0] - xc) > half) continue;
+    const double y = p.x[i][1], u = p.v[i][0];
+    if (y - w.y_bottom < L0) fb += u, ++nb;
+    if (w.y_top - y < L0) ft += u, ++nt;
+    if (y < y0 || y > y1) continue;
+    const double d = (y - ym) / hh;  // in half-heights: the normal equations stay well scaled
+    const Eigen::Vector3d row(1.0, d, d * d);
+    ata += row * row.transpose();
+    atu += row * u;
+    ++n;
+  }
+  m.n = static_cast<std::size_t>(n);
+  if (n < 4 || !(std::abs(ata.determinant()) > 0)) {
+    m.error = "too few liquid particles in the fit window";
+    return m;
+  }
+  const Eigen::Vector3d b = ata.ldlt().solve(atu);
+  const Eigen::Vector3d c(b(0), b(1) / hh, b(2) / (hh * hh));
+  const auto u_at = [&](double y) { return c(0) + c(1) * (y - ym) + c(2) * (y - ym) * (y - ym); };
+  const auto du_at = [&](double y) { return c(1) + 2.0 * c(2) * (y - ym); };
+  m.shear_rate = c(1);
+  m.u_mid = c(0);
+  m.u_first_bottom = nb ? fb / nb : 0;
+  m.u_first_top = nt ? ft / nt : 0;
+  const double gb = du_at(w.y_bottom), gt = du_at(w.y_top);
+  // The flow's own speed scale sets what counts as no shear (free slip).
+  const double g_ref =
+      std::max(std::abs(w.u_top - w.u_bottom), std::abs(c(0))) / (w.y_top - w.y_bottom);
+  if (!(std::abs(gb) > 1e-3 * g_ref) || !(std::abs(gt) > 1e-3 * g_ref)) {
+    m.error = "no shear at a wall (free slip: the slip length is unbounded)";
+    return m;
+  }
+  // Navier: u - U_wall = Ls du/dn, n the wall's normal into the liquid.
+  m.slip_bottom = (u_at(w.y_bottom) - w.u_bottom) / gb;
+  m.slip_top = (w.u_top - u_at(w.y_top)) / gt;
+  m.slip_mean = 0.5 * (m.slip_bottom + m.slip_top);
+  m.ok = true;
+  return m;
+}
+
+}  // namespace
 
 SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
                              const SlipWalls& w) {
@@ -18,6 +72,7 @@ SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, d
   }
   const double xc = 0.5 * (x_lo + x_hi), half = 0.5 * spec.window_fraction * (x_hi - x_lo);
   const double y0 = w.y_bottom + spec.exclude_layers * L0, y1 = w.y_top - spec.exclude_layers * L0;
+  if (spec.fit_order >= 2) return fit_parabola(p, m, xc, half, y0, y1, L0, w);
   // Least squares u = a + b (y - ym) on the window's particles.
   double sy = 0, su = 0, syy = 0, syu = 0, n = 0;
   double fb = 0, nb = 0, ft = 0, nt = 0;

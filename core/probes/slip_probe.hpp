@@ -1,12 +1,16 @@
-// Slip-channel probe (docs/model.md "Analytic checks"): a liquid layer sheared between
-// two walls moving tangentially (x) at U_bottom and U_top. In the steady state the
-// profile is linear, u(y) = a + b y, and a Navier slip length on each wall is
-//   Ls_bottom = (u(y_bottom) - U_bottom) / b,   Ls_top = (U_top - u(y_top)) / b,
+// Slip-channel probe (docs/model.md "Analytic checks"): a liquid layer between
+// two walls moving tangentially (x) at U_bottom and U_top, sheared by them
+// (Couette) or driven by a body force along x (Poiseuille). In the steady state
+// u(y) is a line (fit_order 1) or a parabola (fit_order 2), and a Navier slip
+// length on each wall is
+//   Ls_bottom = (u(y_bottom) - U_bottom) / u'(y_bottom),
+//   Ls_top = (U_top - u(y_top)) / u'(y_top),
 // with y_bottom, y_top the walls' surfaces (the solid blocks' edges, half a
 // spacing beyond the outer solid particles). Couette with slip on both walls:
-// u(y) = U (y - y_bottom + Ls) / (H + 2 Ls). The line is fitted to the liquid
-// particles in the central window_fraction of the layer's length (its ends are
-// free surfaces) and at least exclude_layers L0 from either wall.
+// u(y) = U (y - y_bottom + Ls) / (H + 2 Ls). The fit takes the liquid
+// particles in the central window_fraction of the layer's length (its ends
+// are free surfaces unless x is periodic) and at least exclude_layers L0 from
+// either wall.
 #pragma once
 
 #include <array>

@@ -12,7 +12,13 @@ void apply_override(nlohmann::json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError("", "override '" + assignment + "' is not of the form key.path=value");
-  const std::string key = expand_alias(assignment.substr(0, eq));
+  std::string key = expand_alias(assignment.substr(0, eq));
+  // slip_length is the wall's slip length: the interfacial force's where the
+  // scene has one, else the laminar viscosity's navier wall.
+  if (key == "forces.interfacial_viscosity.slip_length" && j.is_object() && j.contains("forces") &&
+      j["forces"].is_object() && !j["forces"].contains("interfacial_viscosity") &&
+      j["forces"].contains("laminar_viscosity"))
+    key = "forces.laminar_viscosity.slip_length";
   const std::string text = assignment.substr(eq + 1);
   if (key == "forces.interfacial_viscosity.eta_star" ||
       key == "forces.interfacial_viscosity.slip_length") {

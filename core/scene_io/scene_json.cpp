@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -127,6 +128,102 @@ void resolve_forces(Scene& s) {
   });
 }
 
+// One block: its lattice by cells, or by size (m, a whole number of L0 per axis).
+Block parse_block(const json& b, const std::string& p, const Scene& s) {
+  check_keys(b, p, {"phase", "origin", "cells", "size", "velocity", "start_time"});
+  Block blk;
+  if (b.contains("phase")) blk.phase = enum_at(b["phase"], p + "/phase", kPhaseOption);
+  if (!b.contains("cells") && !b.contains("size"))
+    throw SceneError(p + "/cells", "required: particles per axis (or size, m per axis)");
+  if (b.contains("cells") && b.contains("size"))
+    throw SceneError(p + "/size", "give cells (particles per axis) or size (m per axis), not both");
+  std::array<double, 2> cells{};
+  const double L0 = s.resolution.L0;
+  if (b.contains("cells")) {
+    cells = array_at<std::array<double, 2>>(b["cells"], p + "/cells", 2, true, 1, 1e5);
+  } else {
+    const auto size = array_at<std::array<double, 2>>(b["size"], p + "/size", 2, false, 0, 1e3);
+    for (int d = 0; d < 2; ++d) {
+      const double n = size[d] / L0, whole = std::round(n);
+      if (!(whole >= 1) || std::abs(n - whole) > 1e-6 * whole) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf,
+                      "%.6g m is %.6g L0 at L0 = %.6g m: a size must be a whole number (>= 1) "
+                      "of L0 (nearest: %.6g m)",
+                      size[d], n, L0, std::max(whole, 1.0) * L0);
+        throw SceneError(p + "/size/" + std::to_string(d), buf);
+      }
+      cells[d] = whole;
+    }
+    blk.size = size;
+  }
+  if (cells[0] * cells[1] > 5e7)
+    throw SceneError(p + (blk.size ? "/size" : "/cells"), "more than 5e7 particles in one block");
+  blk.cells = {static_cast<int>(cells[0]), static_cast<int>(cells[1]), 1};
+  if (b.contains("origin")) {
+    const auto o = array_at<std::array<double, 2>>(b["origin"], p + "/origin", 2, false, -1e3, 1e3);
+    blk.origin = {o[0], o[1], 0};
+  }
+  if (b.contains("velocity")) {
+    const auto v =
+        array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
+    blk.velocity = {v[0], v[1], 0};
+  }
+  if (b.contains("start_time")) {
+    blk.start_time = number_at(b["start_time"], p + "/start_time");
+    if (blk.start_time < 0 || blk.start_time > 1e3)
+      throw SceneError(p + "/start_time", "allowed [0, 1000] s");
+  }
+  if (s.periodic_x) {
+    // A block lies within one period: its lattice is not wrapped.
+    const double lo = blk.origin[0], hi = lo + blk.cells[0] * L0, tol = 1e-9 * L0;
+    if (lo < (*s.periodic_x)[0] - tol || hi > (*s.periodic_x)[1] + tol) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the block spans x in [%.6g, %.6g] m, across the period [%.6g, %.6g] m "
+                    "(/geometry/periodic_x): a block must lie within it",
+                    lo, hi, (*s.periodic_x)[0], (*s.periodic_x)[1]);
+      throw SceneError(p, buf);
+    }
+  }
+  return blk;
+}
+
+// /geometry: the particle blocks (by cells, or by size in metres so that a
+// scene keeps its physical size at another L0), the optional periodic x axis,
+// the initial jitter and the escape margin.
+void parse_geometry(const json& g, Scene& s) {
+  check_keys(g, "/geometry", {"blocks", "domain_margin", "jitter", "seed", "periodic_x"});
+  if (g.contains("jitter")) {
+    s.jitter = number_at(g["jitter"], "/geometry/jitter");
+    if (!(s.jitter >= 0) || s.jitter > 0.25)
+      throw SceneError("/geometry/jitter",
+                       "allowed [0, 0.25] L0 (initial displacement of liquid particles)");
+  }
+  if (g.contains("seed")) {
+    const double sd = number_at(g["seed"], "/geometry/seed");
+    if (std::floor(sd) != sd || sd < 0 || sd > 2147483647)
+      throw SceneError("/geometry/seed", "allowed an integer in [0, 2147483647]");
+    s.seed = static_cast<int>(sd);
+  }
+  if (g.contains("domain_margin")) {
+    s.domain_margin = number_at(g["domain_margin"], "/geometry/domain_margin");
+    if (!(s.domain_margin > 0) || s.domain_margin > 1e3)
+      throw SceneError("/geometry/domain_margin", "allowed (0, 1000] extents");
+  }
+  if (g.contains("periodic_x")) {
+    const auto x = array_at<std::array<double, 2>>(g["periodic_x"], "/geometry/periodic_x", 2,
+                                                   false, -1e3, 1e3);
+    if (!(x[1] > x[0]))
+      throw SceneError("/geometry/periodic_x", "[x_lo, x_hi] in m with x_hi > x_lo");
+    s.periodic_x = x;
+  }
+  if (!g.contains("blocks") || !g["blocks"].is_array() || g["blocks"].empty())
+    throw SceneError("/geometry/blocks", "required: a non-empty array of blocks");
+  for (std::size_t k = 0; k < g["blocks"].size(); ++k)
+    s.blocks.push_back(parse_block(g["blocks"][k], "/geometry/blocks/" + std::to_string(k), s));
+}
+
 }  // namespace
 
 Scene parse_scene(const json& j) {
@@ -172,57 +269,7 @@ Scene parse_scene(const json& j) {
   parse_forces(j["forces"], s.forces);
   if (!j.contains("geometry"))
     throw SceneError("/geometry", "required: at least one particle block");
-  {
-    const json& g = j["geometry"];
-    check_keys(g, "/geometry", {"blocks", "domain_margin", "jitter", "seed"});
-    if (g.contains("jitter")) {
-      s.jitter = number_at(g["jitter"], "/geometry/jitter");
-      if (!(s.jitter >= 0) || s.jitter > 0.25)
-        throw SceneError("/geometry/jitter",
-                         "allowed [0, 0.25] L0 (initial displacement of liquid particles)");
-    }
-    if (g.contains("seed")) {
-      const double sd = number_at(g["seed"], "/geometry/seed");
-      if (std::floor(sd) != sd || sd < 0 || sd > 2147483647)
-        throw SceneError("/geometry/seed", "allowed an integer in [0, 2147483647]");
-      s.seed = static_cast<int>(sd);
-    }
-    if (g.contains("domain_margin")) {
-      s.domain_margin = number_at(g["domain_margin"], "/geometry/domain_margin");
-      if (!(s.domain_margin > 0) || s.domain_margin > 1e3)
-        throw SceneError("/geometry/domain_margin", "allowed (0, 1000] extents");
-    }
-    if (!g.contains("blocks") || !g["blocks"].is_array() || g["blocks"].empty())
-      throw SceneError("/geometry/blocks", "required: a non-empty array of blocks");
-    for (std::size_t k = 0; k < g["blocks"].size(); ++k) {
-      const std::string p = "/geometry/blocks/" + std::to_string(k);
-      const json& b = g["blocks"][k];
-      check_keys(b, p, {"phase", "origin", "cells", "velocity", "start_time"});
-      Block blk;
-      if (b.contains("phase")) blk.phase = enum_at(b["phase"], p + "/phase", kPhaseOption);
-      if (!b.contains("cells")) throw SceneError(p + "/cells", "required: particles per axis");
-      const auto cells = array_at<std::array<double, 2>>(b["cells"], p + "/cells", 2, true, 1, 1e5);
-      if (cells[0] * cells[1] > 5e7)
-        throw SceneError(p + "/cells", "more than 5e7 particles in one block");
-      blk.cells = {static_cast<int>(cells[0]), static_cast<int>(cells[1]), 1};
-      if (b.contains("origin")) {
-        const auto o =
-            array_at<std::array<double, 2>>(b["origin"], p + "/origin", 2, false, -1e3, 1e3);
-        blk.origin = {o[0], o[1], 0};
-      }
-      if (b.contains("velocity")) {
-        const auto v =
-            array_at<std::array<double, 2>>(b["velocity"], p + "/velocity", 2, false, -1e3, 1e3);
-        blk.velocity = {v[0], v[1], 0};
-      }
-      if (b.contains("start_time")) {
-        blk.start_time = number_at(b["start_time"], p + "/start_time");
-        if (blk.start_time < 0 || blk.start_time > 1e3)
-          throw SceneError(p + "/start_time", "allowed [0, 1000] s");
-      }
-      s.blocks.push_back(blk);
-    }
-  }
+  parse_geometry(j["geometry"], s);
   if (j.contains("time")) s.time = parse_params<TimeSpec>(j["time"], "/time");
   if (j.contains("probes")) {
     const json& pj = j["probes"];

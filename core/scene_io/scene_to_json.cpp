@@ -20,6 +20,13 @@ namespace {
 // A model's spec: its parameters (those it writes: a model may record only the
 // quantity the scene gave) and its enumerated options by name.
 template <class M>
+bool written(const M& m, std::string_view key) {
+  if constexpr (requires { m.written(key); })
+    return m.written(key);
+  else
+    return true;
+}
+template <class M>
 json model_to_json(const M& m) {
   json o = params_to_json(m);
   if constexpr (requires { m.written(std::string_view{}); })
@@ -28,7 +35,10 @@ json model_to_json(const M& m) {
   if constexpr (requires { M::kOptions; })
     std::apply(
         [&](const auto&... opt) {
-          ((o[std::string(opt.name())] = opt.option->name_of(m.*(opt.field))), ...);
+          ((written(m, opt.name())
+                ? (void)(o[std::string(opt.name())] = opt.option->name_of(m.*(opt.field)))
+                : void()),
+           ...);
         },
         M::kOptions);
   return o;
@@ -74,13 +84,19 @@ json scene_to_json(const Scene& s) {
   });
   j["forces"] = f;
   json blocks = json::array();
-  for (const auto& b : s.blocks)
-    blocks.push_back({{"phase", kPhaseOption.name_of(b.phase)},
-                      {"origin", {b.origin[0], b.origin[1]}},
-                      {"cells", {b.cells[0], b.cells[1]}},
-                      {"velocity", {b.velocity[0], b.velocity[1]}},
-                      {"start_time", b.start_time}});
+  for (const auto& b : s.blocks) {
+    json jb = {{"phase", kPhaseOption.name_of(b.phase)},
+               {"origin", {b.origin[0], b.origin[1]}},
+               {"velocity", {b.velocity[0], b.velocity[1]}},
+               {"start_time", b.start_time}};
+    if (b.size)
+      jb["size"] = {(*b.size)[0], (*b.size)[1]};
+    else
+      jb["cells"] = {b.cells[0], b.cells[1]};
+    blocks.push_back(jb);
+  }
   j["geometry"] = {{"blocks", blocks}, {"domain_margin", s.domain_margin}};
+  if (s.periodic_x) j["geometry"]["periodic_x"] = {(*s.periodic_x)[0], (*s.periodic_x)[1]};
   // Written only when used, so scenes without them keep their run identity.
   if (s.jitter > 0) j["geometry"]["jitter"] = s.jitter, j["geometry"]["seed"] = s.seed;
   // Written only when set, so that scenes from before the guards keep their
@@ -92,7 +108,7 @@ json scene_to_json(const Scene& s) {
   if (s.probe_spec)
     std::visit(
         [&](const auto& p) {
-          j["probes"][std::string(std::decay_t<decltype(p)>::kKey)] = params_to_json(p);
+          j["probes"][std::string(std::decay_t<decltype(p)>::kKey)] = model_to_json(p);
         },
         *s.probe_spec);
   if (s.steady) j["stop"]["steady"] = params_to_json(*s.steady);
