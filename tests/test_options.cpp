@@ -47,11 +47,12 @@ TEST_CASE("Options: every table maps names and values one to one", "[options]") 
   check_table(kPrecisionOption);
   check_table(kDensityOption);
   check_table(kWallPressureOption);
+  check_table(kViscousWallOption);
   check_table(kPairLawOption);
   check_table(kInterfacialWeightOption);
   check_table(kPhaseOption);
   check_table(kDirectionOption);
-  CHECK(scene_options().size() == 8);
+  CHECK(scene_options().size() == 9);
 }
 
 TEST_CASE("Options: the pair-law table names each law by its own kName", "[options]") {
@@ -76,10 +77,13 @@ TEST_CASE("Options: every listed value of every scene option parses and is writt
           "[options][scene]") {
   using namespace dca::core;
   const json tube = read_json_file(kTube);
+  // The laminar viscosity's options on the tube that has it (one bulk viscosity).
+  const json tube_laminar =
+      read_json_file(std::string(DCA_SOURCE_DIR) + "/scenes/capillary_tube_laminar.json");
   for (const auto& o : scene_options()) {
     if (o.key.find("[]") != std::string::npos) continue;  // per-block: below
     for (const auto& [name, description] : o.values) {
-      json j = tube;
+      json j = o.key.starts_with("forces.laminar_viscosity.") ? tube_laminar : tube;
       apply_override(j, o.key + "=" + json(name).dump());
       INFO(o.key << " = " << name);
       const json back = scene_to_json(parse_scene(j));

@@ -458,7 +458,8 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"fig13_laminar_fast", 9},
                                                               {"quasi_static", 2},
                                                               {"quasi_static_quick", 2},
-                                                              {"quick_sweep", 4}};
+                                                              {"quick_sweep", 4},
+                                                              {"resolution_slip", 12}};
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;

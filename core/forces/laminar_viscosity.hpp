@@ -62,11 +62,9 @@ struct LaminarViscosity {
       throw SceneError(path + "/solid_pairs",
                        "wall = navier acts through the liquid-solid pairs: allowed 1 with it");
   }
-  // The wall model's keys are written only where it is on, so that scenes from
-  // before it keep their run identity.
+  // The navier wall's parameters are written only where it is on.
   bool written(std::string_view key) const {
-    return wall != ViscousWall::plain ||
-           (key != "slip_length" && key != "min_distance_over_L0" && key != "wall");
+    return wall != ViscousWall::plain || (key != "slip_length" && key != "min_distance_over_L0");
   }
 
   // The wall particle's own velocity (or none: solid_weight = 0).
