@@ -2,6 +2,7 @@
 // (Bao et al., arXiv:1804.02770, Eqs. 5-14, 20), kick-drift-kick time stepping.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -77,6 +78,8 @@ class Simulation {
   DropletMeasurement measure_droplet();
   SessileMeasurement measure_sessile();
   SlipMeasurement measure_slip();
+  // The slip channel's walls (surfaces and speeds), if it has one below and above.
+  std::optional<SlipWalls> slip_walls() const;
   TubeMeasurement measure_tube();
   // When the run ends: /time/t_max, or earlier where a substrate's travel ends.
   double t_end() const;

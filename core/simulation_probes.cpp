@@ -106,8 +106,7 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
 }
 
 template <int Dim>
-SlipMeasurement Simulation<Dim>::measure_slip() {
-  SlipMeasurement m;
+std::optional<SlipWalls> Simulation<Dim>::slip_walls() const {
   if constexpr (Dim != 2) {
     throw std::logic_error("the slip probe is 2D");
   } else {
@@ -118,14 +117,25 @@ SlipMeasurement Simulation<Dim>::measure_slip() {
       if (reg.hi_now()[1] <= yc && (!bot || reg.hi_now()[1] > bot->hi_now()[1])) bot = &reg;
       if (reg.lo_now()[1] >= yc && (!top || reg.lo_now()[1] < top->lo_now()[1])) top = &reg;
     }
-    if (!bot || !top) {
+    if (!bot || !top) return std::nullopt;
+    return SlipWalls{bot->hi_now()[1], top->lo_now()[1], bot->factor * bot->v[0],
+                     top->factor * top->v[0]};
+  }
+}
+
+template <int Dim>
+SlipMeasurement Simulation<Dim>::measure_slip() {
+  SlipMeasurement m;
+  if constexpr (Dim != 2) {
+    throw std::logic_error("the slip probe is 2D");
+  } else {
+    const auto w = slip_walls();
+    if (!w) {
       m.error = "the slip channel needs a solid block below and above the liquid";
       return m;
     }
-    const SlipWalls w{bot->hi_now()[1], top->lo_now()[1], bot->factor * bot->v[0],
-                      top->factor * top->v[0]};
     return dca::core::measure_slip(p_, spec_or_default<SlipProbeSpec>(scene_), scene_.resolution.L0,
-                                   w);
+                                   *w);
   }
 }
 

@@ -92,11 +92,15 @@ TEST_CASE("Navier wall: the periodic Couette channel holds the slip length it is
   // (docs/results/slip_channel.md); the issue's target is 10 % + 0.2 L0.
   for (double ls : {0.0, 1e-4}) {
     CAPTURE(ls);
-    const Scene s = scene_from("slip_couette_periodic.json",
-                               {"resolution.L0=5e-5", "slip_length=" + std::to_string(ls)});
+    const Scene s = scene_from(
+        "slip_couette_periodic.json",
+        {"resolution.L0=5e-5", "slip_length=" + std::to_string(ls), "probes.slip.pooled=1"});
     Simulation<2> sim(s);
     const RunResult r = sim.run();
     const double measured = r.summary.at("slip_length_measured");
     CHECK(std::abs(measured - ls) <= 0.1 * ls + 0.2 * 5e-5);
+    // The fit of the window's pooled profile: the same channel, the same slip.
+    const double pooled = r.summary.at("slip_length_pooled");
+    CHECK(std::abs(pooled - ls) <= 0.1 * ls + 0.2 * 5e-5);
   }
 }

@@ -47,6 +47,7 @@ class SignalProbe : public Probe<Dim> {
         spec_(scene.steady.value_or(with_defaults<SteadySpec>())),
         signal_(spec_) {}
   void add(double t, double value, double shape_error) { signal_.add(t, value, shape_error); }
+  double window() const { return spec_.window; }  // the summary's window (s)
   // The signal over the last window before the last sample; adds window_samples.
   SteadySignal::Stats window_stats(RunResult& res) const {
     const double t1 = res.samples.back().t;

@@ -5,6 +5,8 @@
 #include "core/probes/slip.hpp"
 
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "core/probes/probe.hpp"
 #include "core/simulation.hpp"
@@ -27,6 +29,13 @@ class SlipProbe final : public SignalProbe<Dim> {
         {"u_mid", m.ok ? m.u_mid : nan},         {"u_first_bottom", m.u_first_bottom},
         {"u_first_top", m.u_first_top},          {"n", static_cast<double>(m.n)}};
     if (m.ok) this->add(s.t, m.slip_mean, 0.0);
+    if (spec_.pooled != 0) {
+      const auto w = sim.slip_walls();
+      if (w) {
+        pooled_.push_back({s.t, slip_sums(sim.particles(), spec_, sim.scene().resolution.L0, *w)});
+        walls_ = *w;
+      }
+    }
   }
 
   void summary(RunResult& res) override {
@@ -35,10 +44,27 @@ class SlipProbe final : public SignalProbe<Dim> {
     res.summary["slip_length_std"] = st.std;
     for (const char* k : {"slip_bottom", "slip_top", "shear_rate", "u_first_bottom", "u_first_top"})
       res.summary[k] = this->window_mean(res, k);
+    if (spec_.pooled != 0) pooled_summary(res);
   }
 
  private:
+  // The fit of the profile pooled over the summary's window.
+  void pooled_summary(RunResult& res) const {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    SlipSums total;
+    const double t0 = res.samples.back().t - this->window();
+    for (const auto& [t, sums] : pooled_)
+      if (t > t0) total += sums;
+    const SlipMeasurement m = fit_slip_sums(total, spec_, walls_);
+    res.summary["slip_length_pooled"] = m.ok ? m.slip_mean : nan;
+    res.summary["slip_bottom_pooled"] = m.ok ? m.slip_bottom : nan;
+    res.summary["slip_top_pooled"] = m.ok ? m.slip_top : nan;
+    res.summary["shear_rate_pooled"] = m.ok ? m.shear_rate : nan;
+  }
+
   SlipProbeSpec spec_;
+  std::vector<std::pair<double, SlipSums>> pooled_;  // (t, sums) of each sample
+  SlipWalls walls_{};
 };
 
 }  // namespace

@@ -17,8 +17,8 @@ class Probe;
 struct SlipProbeSpec {
   static constexpr std::string_view kKey = "slip";
   static constexpr std::string_view kSteadySignal = "slip length";  // what /stop/steady watches
-  double every, window_fraction, exclude_layers, fit_order;
-  static constexpr std::array<ParamSpec<SlipProbeSpec>, 4> kParams{{
+  double every, window_fraction, exclude_layers, fit_order, pooled;
+  static constexpr std::array<ParamSpec<SlipProbeSpec>, 5> kParams{{
       {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SlipProbeSpec::every},
       {"window_fraction", "-", 0.5, 0.0, 1.0, true, false,
        "central part of the layer's length that is fitted", &SlipProbeSpec::window_fraction},
@@ -27,10 +27,18 @@ struct SlipProbeSpec {
       {"fit_order", "-", 1.0, 1.0, 2.0, false, true,
        "1: a line u(y) (Couette); 2: a parabola (Poiseuille, a body force along x)",
        &SlipProbeSpec::fit_order},
+      {"pooled", "-", 0.0, 0.0, 1.0, false, true,
+       "1: also fit the profile pooled over the summary's window (the time-averaged "
+       "profile): slip_length_pooled, slip_bottom_pooled, slip_top_pooled, shear_rate_pooled",
+       &SlipProbeSpec::pooled},
   }};
-  // fit_order is written only where it is not the line, so that scenes from
-  // before it keep their run identity.
-  bool written(std::string_view key) const { return key != "fit_order" || fit_order != 1.0; }
+  // fit_order and pooled are written only where set, so that scenes from
+  // before them keep their run identity.
+  bool written(std::string_view key) const {
+    if (key == "fit_order") return fit_order != 1.0;
+    if (key == "pooled") return pooled != 0.0;
+    return true;
+  }
 };
 
 template <int Dim>

@@ -38,4 +38,17 @@ struct SlipMeasurement {
 SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
                              const SlipWalls& walls);
 
+// The least-squares sums of one sample's fit (u = c0 + c1 s + c2 s^2, s = (y -
+// ym) / half-height, c2 = 0 for the line): summed over samples they fit the
+// time-averaged profile, which is steadier than averaging each sample's slip.
+struct SlipSums {
+  double n = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, u = 0, s1u = 0, s2u = 0;
+  SlipSums& operator+=(const SlipSums& o);
+};
+SlipSums slip_sums(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
+                   const SlipWalls& walls);
+// The fit of pooled sums (the walls of the last sample).
+SlipMeasurement fit_slip_sums(const SlipSums& sums, const SlipProbeSpec& spec,
+                              const SlipWalls& walls);
+
 }  // namespace dca::core
