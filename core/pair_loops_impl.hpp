@@ -121,14 +121,6 @@ constexpr bool accumulates() {
     };
 }
 
-template <class G>
-constexpr bool reads_vx() {
-  if constexpr (requires { G::kReadsVx; })
-    return G::kReadsVx;
-  else
-    return false;
-}
-
 template <std::size_t N>
 constexpr std::size_t first_true(const std::array<bool, N>& a) {
   for (std::size_t k = 0; k < N; ++k)

@@ -157,6 +157,13 @@ constexpr bool solid_only() {
     return false;
 }
 template <class F>
+constexpr bool reads_vx() {
+  if constexpr (requires { F::kReadsVx; })
+    return F::kReadsVx;
+  else
+    return false;
+}
+template <class F>
 constexpr bool needs_wall_frame() {
   if constexpr (requires { F::kNeedsWallFrame; })
     return F::kNeedsWallFrame;

@@ -8,81 +8,83 @@ namespace dca::core {
 
 namespace {
 
-// Poiseuille: least squares u = c0 + c1 d + c2 d^2, d = y - ym, and each wall's
-// Navier slip length from u and du/dy at its surface.
-SlipMeasurement fit_parabola(const Particles<2>& p, SlipMeasurement m, double xc, double half,
-                             double y0, double y1, double L0, const SlipWalls& w) {
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atu = Eigen::Vector3d::Zero();
-  double fb = 0, nb = 0, ft = 0, nt = 0, n = 0;
-  const double ym = 0.5 * (w.y_bottom + w.y_top), hh = 0.5 * (w.y_top - w.y_bottom);
+// Where the fit looks: the central window_fraction of the liquid's length
+// (xc +- half) and liquid at least exclude_layers L0 from either wall (y0..y1).
+struct FitWindow {
+  bool ok = false;  // there is liquid
+  double xc = 0, half = 0, y0 = 0, y1 = 0;
+  bool in_x(const Particles<2>& p, std::size_t i) const {
+    return p.phase[i] == Phase::liquid && std::abs(p.x[i][0] - xc) <= half;
+  }
+};
+
+FitWindow fit_window(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
+                     const SlipWalls& w) {
+  FitWindow f;
+  double x_lo = kInf, x_hi = -kInf;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == Phase::liquid)
+      x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
+  if (!(x_hi > x_lo)) return f;
+  f.ok = true;
+  f.xc = 0.5 * (x_lo + x_hi), f.half = 0.5 * spec.window_fraction * (x_hi - x_lo);
+  f.y0 = w.y_bottom + spec.exclude_layers * L0, f.y1 = w.y_top - spec.exclude_layers * L0;
+  return f;
+}
+
+// The mean u of the window's liquid within L0 of each wall.
+void first_layer_means(const Particles<2>& p, const FitWindow& f, double L0, const SlipWalls& w,
+                       SlipMeasurement& m) {
+  double fb = 0, nb = 0, ft = 0, nt = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.phase[i] != Phase::liquid || std::abs(p.x[i][0] - xc) > half) continue;
+    if (!f.in_x(p, i)) continue;
     const double y = p.x[i][1], u = p.v[i][0];
     if (y - w.y_bottom < L0) fb += u, ++nb;
     if (w.y_top - y < L0) ft += u, ++nt;
-    if (y < y0 || y > y1) continue;
-    const double d = (y - ym) / hh;  // in half-heights: the normal equations stay well scaled
-    const Eigen::Vector3d row(1.0, d, d * d);
-    ata += row * row.transpose();
-    atu += row * u;
-    ++n;
   }
-  m.n = static_cast<std::size_t>(n);
-  if (n < 4 || !(std::abs(ata.determinant()) > 0)) {
-    m.error = "too few liquid particles in the fit window";
-    return m;
-  }
-  const Eigen::Vector3d b = ata.ldlt().solve(atu);
-  const Eigen::Vector3d c(b(0), b(1) / hh, b(2) / (hh * hh));
-  const auto u_at = [&](double y) { return c(0) + c(1) * (y - ym) + c(2) * (y - ym) * (y - ym); };
-  const auto du_at = [&](double y) { return c(1) + 2.0 * c(2) * (y - ym); };
-  m.shear_rate = c(1);
-  m.u_mid = c(0);
   m.u_first_bottom = nb ? fb / nb : 0;
   m.u_first_top = nt ? ft / nt : 0;
-  const double gb = du_at(w.y_bottom), gt = du_at(w.y_top);
-  // The flow's own speed scale sets what counts as no shear (free slip).
-  const double g_ref =
-      std::max(std::abs(w.u_top - w.u_bottom), std::abs(c(0))) / (w.y_top - w.y_bottom);
-  if (!(std::abs(gb) > 1e-3 * g_ref) || !(std::abs(gt) > 1e-3 * g_ref)) {
-    m.error = "no shear at a wall (free slip: the slip length is unbounded)";
-    return m;
+}
+
+SlipSums window_sums(const Particles<2>& p, const FitWindow& f, const SlipWalls& w) {
+  SlipSums out;
+  const double ym = 0.5 * (w.y_bottom + w.y_top), hh = 0.5 * (w.y_top - w.y_bottom);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!f.in_x(p, i)) continue;
+    const double y = p.x[i][1], u = p.v[i][0];
+    if (y < f.y0 || y > f.y1) continue;
+    const double d = (y - ym) / hh;  // in half-heights: the normal equations stay well scaled
+    out.n += 1, out.s1 += d, out.s2 += d * d, out.s3 += d * d * d, out.s4 += d * d * d * d;
+    out.u += u, out.s1u += d * u, out.s2u += d * d * u;
   }
-  // Navier: u - U_wall = Ls du/dn, n the wall's normal into the liquid.
-  m.slip_bottom = (u_at(w.y_bottom) - w.u_bottom) / gb;
-  m.slip_top = (w.u_top - u_at(w.y_top)) / gt;
-  m.slip_mean = 0.5 * (m.slip_bottom + m.slip_top);
-  m.ok = true;
-  return m;
+  return out;
 }
 
 }  // namespace
 
 SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
                              const SlipWalls& w) {
-  SlipMeasurement m;
-  double x_lo = kInf, x_hi = -kInf;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.phase[i] == Phase::liquid)
-      x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
-  if (!(x_hi > x_lo)) {
+  const FitWindow win = fit_window(p, spec, L0, w);
+  if (!win.ok) {
+    SlipMeasurement m;
     m.error = "no liquid";
     return m;
   }
-  const double xc = 0.5 * (x_lo + x_hi), half = 0.5 * spec.window_fraction * (x_hi - x_lo);
-  const double y0 = w.y_bottom + spec.exclude_layers * L0, y1 = w.y_top - spec.exclude_layers * L0;
-  if (spec.fit_order >= 2) return fit_parabola(p, m, xc, half, y0, y1, L0, w);
+  // Poiseuille: the parabola of the window's sums.
+  if (spec.fit_order >= 2) {
+    SlipMeasurement m = fit_slip_sums(window_sums(p, win, w), spec, w);
+    first_layer_means(p, win, L0, w, m);
+    return m;
+  }
+  SlipMeasurement m;
+  first_layer_means(p, win, L0, w, m);
   // Least squares u = a + b (y - ym) on the window's particles.
   double sy = 0, su = 0, syy = 0, syu = 0, n = 0;
-  double fb = 0, nb = 0, ft = 0, nt = 0;
   const double ym = 0.5 * (w.y_bottom + w.y_top);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.phase[i] != Phase::liquid || std::abs(p.x[i][0] - xc) > half) continue;
+    if (!win.in_x(p, i)) continue;
     const double y = p.x[i][1], u = p.v[i][0];
-    if (y - w.y_bottom < L0) fb += u, ++nb;
-    if (w.y_top - y < L0) ft += u, ++nt;
-    if (y < y0 || y > y1) continue;
+    if (y < win.y0 || y > win.y1) continue;
     const double d = y - ym;
     sy += d, su += u, syy += d * d, syu += d * u, ++n;
   }
@@ -95,8 +97,6 @@ SlipMeasurement measure_slip(const Particles<2>& p, const SlipProbeSpec& spec, d
   const double b = (n * syu - sy * su) / det, a = (su - b * sy) / n;
   m.shear_rate = b;
   m.u_mid = a;
-  m.u_first_bottom = nb ? fb / nb : 0;
-  m.u_first_top = nt ? ft / nt : 0;
   // Walls that do not couple (free slip, eta* = 0) leave no shear to measure.
   const double b_ref = std::abs(w.u_top - w.u_bottom) / (w.y_top - w.y_bottom);
   if (!(std::abs(b) > 1e-3 * b_ref)) {
@@ -118,24 +118,8 @@ SlipSums& SlipSums::operator+=(const SlipSums& o) {
 
 SlipSums slip_sums(const Particles<2>& p, const SlipProbeSpec& spec, double L0,
                    const SlipWalls& w) {
-  SlipSums out;
-  double x_lo = kInf, x_hi = -kInf;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.phase[i] == Phase::liquid)
-      x_lo = std::min(x_lo, p.x[i][0]), x_hi = std::max(x_hi, p.x[i][0]);
-  if (!(x_hi > x_lo)) return out;
-  const double xc = 0.5 * (x_lo + x_hi), half = 0.5 * spec.window_fraction * (x_hi - x_lo);
-  const double y0 = w.y_bottom + spec.exclude_layers * L0, y1 = w.y_top - spec.exclude_layers * L0;
-  const double ym = 0.5 * (w.y_bottom + w.y_top), hh = 0.5 * (w.y_top - w.y_bottom);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.phase[i] != Phase::liquid || std::abs(p.x[i][0] - xc) > half) continue;
-    const double y = p.x[i][1], u = p.v[i][0];
-    if (y < y0 || y > y1) continue;
-    const double d = (y - ym) / hh;
-    out.n += 1, out.s1 += d, out.s2 += d * d, out.s3 += d * d * d, out.s4 += d * d * d * d;
-    out.u += u, out.s1u += d * u, out.s2u += d * d * u;
-  }
-  return out;
+  const FitWindow win = fit_window(p, spec, L0, w);
+  return win.ok ? window_sums(p, win, w) : SlipSums{};
 }
 
 SlipMeasurement fit_slip_sums(const SlipSums& t, const SlipProbeSpec& spec, const SlipWalls& w) {
