@@ -370,6 +370,22 @@ TEST_CASE("apply_override: creates missing intermediate objects", "[scene][overr
   CHECK(dca::core::parse_scene(j).probe<dca::core::DropletProbeSpec>()->every == 5);
 }
 
+TEST_CASE("apply_override: indexes arrays by position", "[scene][overrides]") {
+  json j = base_scene();
+  REQUIRE(j["geometry"]["blocks"].size() >= 1);
+  dca::core::apply_override(j, "geometry.blocks.0.velocity=[0.04,0]");
+  CHECK(j["geometry"]["blocks"][0]["velocity"] == json::array({0.04, 0}));
+  const std::size_t n = j["geometry"]["blocks"].size();
+  for (const std::string& bad : {std::to_string(n), std::string("x"), std::string("-1")}) {
+    const SceneError e = scene_error_of([&] {
+      json k = base_scene();
+      dca::core::apply_override(k, "geometry.blocks." + bad + ".velocity=[0,0]");
+    });
+    CHECK(e.path() == "/geometry/blocks/" + bad);
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("allowed 0 to " + std::to_string(n - 1)));
+  }
+}
+
 TEST_CASE("apply_override: rejects malformed assignments", "[scene][overrides]") {
   struct Bad {
     const char* text;

@@ -1,10 +1,28 @@
 #include <sstream>
+#include <string>
 
 #include "core/errors.hpp"
 #include "core/scene_io/aliases.hpp"
 #include "core/scene_io/scene_json.hpp"
 
 namespace dca::core {
+
+namespace {
+
+// An array (geometry.blocks) is indexed by a whole number below its size: an
+// override changes an element, it never appends one.
+nlohmann::json& array_element(nlohmann::json& array, const std::string& part,
+                              const std::string& path) {
+  const bool digits = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || part.size() > 9 || std::stoul(part) >= array.size())
+    throw SceneError(path, "override index '" + part + "' into an array of " +
+                               std::to_string(array.size()) + " elements" +
+                               (array.empty() ? std::string(" (nothing to change)")
+                                              : ": allowed 0 to " + std::to_string(array.size() - 1)));
+  return array[std::stoul(part)];
+}
+
+}  // namespace
 
 // A short name (aliases.hpp) stands for its scene path. eta_star and
 // slip_length replace one another, as a scene gives exactly one of them.
@@ -43,6 +61,11 @@ void apply_override(nlohmann::json& j, const std::string& assignment) {
   for (std::size_t k = 0; k < parts.size(); ++k) {
     if (parts[k].empty()) throw SceneError("", "override key '" + key + "' has an empty part");
     path += "/" + parts[k];
+    if (node->is_array()) {
+      node = &array_element(*node, parts[k], path);
+      if (k + 1 == parts.size()) *node = value;
+      continue;
+    }
     if (!node->is_object()) throw SceneError(path, "override descends into a non-object");
     if (k + 1 == parts.size()) {
       (*node)[parts[k]] = value;
