@@ -53,6 +53,14 @@ std::vector<std::size_t> digits(std::size_t k, const std::vector<VaryAxis>& axes
 json canonical_scene(const core::Scene& s) {
   json j = core::scene_to_json(s);
   for (const char* k : {"name", "description", "threads", "output"}) j.erase(k);
+  // A block given by size is the block of cells it resolves to: the same
+  // particles are the same run whichever way the scene spells them.
+  json& blocks = j["geometry"]["blocks"];
+  for (std::size_t k = 0; k < s.blocks.size(); ++k) {
+    if (!blocks[k].contains("size")) continue;
+    blocks[k].erase("size");
+    blocks[k]["cells"] = {s.blocks[k].cells[0], s.blocks[k].cells[1]};
+  }
   return j;
 }
 

@@ -157,6 +157,13 @@ TEST_CASE("Planner: the hash ignores key order, number format and non-physical f
     CHECK(run_hash(dca::core::parse_scene(j)) != run_hash(sa));
   }
   CHECK(run_hash(sa).size() == 64);
+  // A block by size is the block of cells it resolves to.
+  json sized = json::parse(a);
+  sized["geometry"]["blocks"][0].erase("cells");
+  sized["geometry"]["blocks"][0]["size"] = {2.5e-4, 2.5e-4};
+  CHECK(run_hash(dca::core::parse_scene(sized)) == run_hash(sa));
+  dca::core::apply_override(sized, "resolution.L0=1.25e-5");
+  CHECK(run_hash(dca::core::parse_scene(sized)) != run_hash(sa));
 }
 
 TEST_CASE("Study spec: bad input names the JSON path and the allowed values", "[study]") {
@@ -459,7 +466,8 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"quasi_static", 2},
                                                               {"quasi_static_quick", 2},
                                                               {"quick_sweep", 4},
-                                                              {"resolution_slip", 12}};
+                                                              {"resolution_slip", 12},
+                                                              {"tube_slip", 32}};
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;

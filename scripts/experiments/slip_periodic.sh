@@ -17,7 +17,8 @@ import json, sys
 j = json.loads('''$json''')
 scene, L0, Ls, t0, t1, extra = sys.argv[1:]
 keep = ("slip_length_measured", "slip_length_std", "slip_bottom", "slip_top", "shear_rate",
-        "steps", "termination", "t_end")
+        "slip_length_pooled", "slip_bottom_pooled", "slip_top_pooled", "shear_rate_pooled",
+        "u_first_bottom", "u_first_top", "steps", "termination", "t_end")
 row = {"scene": scene, "L0": float(L0), "Ls_set": float(Ls), "extra": extra,
        "wall_s": round(float(t1) - float(t0), 2)}
 row.update({k: j.get(k) for k in keep})
