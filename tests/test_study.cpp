@@ -467,7 +467,9 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"quasi_static_quick", 2},
                                                               {"quick_sweep", 4},
                                                               {"resolution_slip", 12},
-                                                              {"tube_slip", 32}};
+                                                              {"tube_slip", 32},
+                                                              {"resolution_tube", 4},
+                                                              {"resolution_sessile", 3}};
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;
