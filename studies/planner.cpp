@@ -150,7 +150,7 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
         for (std::size_t a = 0; a < spec.vary.size(); ++a)
           if (spec.vary[a].times.empty()) {
             set_param(j, spec.vary[a].param, spec.vary[a].values[d[a]]);
-            run.point[spec.vary[a].param] = spec.vary[a].values[d[a]];
+            run.point[core::override_path(base, spec.vary[a].param)] = spec.vary[a].values[d[a]];
           }
         // Products and links read the other parameters' resolved values.
         auto resolved = [&] { return core::scene_to_json(core::parse_scene(j)); };

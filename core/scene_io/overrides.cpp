@@ -24,19 +24,24 @@ nlohmann::json& array_element(nlohmann::json& array, const std::string& part,
 
 }  // namespace
 
+// slip_length is the wall's slip length: the interfacial force's where the
+// scene has one, else the laminar viscosity's navier wall.
+std::string override_path(const nlohmann::json& j, const std::string& name) {
+  const std::string key = expand_alias(name);
+  if (key == "forces.interfacial_viscosity.slip_length" && j.is_object() && j.contains("forces") &&
+      j["forces"].is_object() && !j["forces"].contains("interfacial_viscosity") &&
+      j["forces"].contains("laminar_viscosity"))
+    return "forces.laminar_viscosity.slip_length";
+  return key;
+}
+
 // A short name (aliases.hpp) stands for its scene path. eta_star and
 // slip_length replace one another, as a scene gives exactly one of them.
 void apply_override(nlohmann::json& j, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError("", "override '" + assignment + "' is not of the form key.path=value");
-  std::string key = expand_alias(assignment.substr(0, eq));
-  // slip_length is the wall's slip length: the interfacial force's where the
-  // scene has one, else the laminar viscosity's navier wall.
-  if (key == "forces.interfacial_viscosity.slip_length" && j.is_object() && j.contains("forces") &&
-      j["forces"].is_object() && !j["forces"].contains("interfacial_viscosity") &&
-      j["forces"].contains("laminar_viscosity"))
-    key = "forces.laminar_viscosity.slip_length";
+  const std::string key = override_path(j, assignment.substr(0, eq));
   const std::string text = assignment.substr(eq + 1);
   if (key == "forces.interfacial_viscosity.eta_star" ||
       key == "forces.interfacial_viscosity.slip_length") {

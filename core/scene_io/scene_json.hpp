@@ -25,5 +25,7 @@ nlohmann::json scene_to_json(const Scene& s);
 // "forces.pair_force.alpha1=3e-4": sets that member, creating objects as needed.
 // The value is read as JSON when it parses (numbers, true, [1,2]) else as a string.
 void apply_override(nlohmann::json& j, const std::string& assignment);
+// The dotted path an override of `name` (a short name or a path) sets in scene j.
+std::string override_path(const nlohmann::json& j, const std::string& name);
 
 }  // namespace dca::core
