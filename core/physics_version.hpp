@@ -12,6 +12,6 @@
 
 namespace dca::core {
 
-inline constexpr int kPhysicsVersion = 1;
+inline constexpr int kPhysicsVersion = 2;
 
 }  // namespace dca::core

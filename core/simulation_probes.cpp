@@ -101,7 +101,7 @@ SessileMeasurement Simulation<Dim>::measure_sessile() {
       m.theta_mean = std::numeric_limits<double>::quiet_NaN();
       return m;
     }
-    return dca::core::measure_sessile(p_, spec, scene_.resolution.L0, y_wall);
+    return dca::core::measure_sessile(p_, spec, scene_.resolution.L0, y_wall, search_radius_);
   }
 }
 
@@ -157,7 +157,7 @@ TubeMeasurement Simulation<Dim>::measure_tube() {
       return m;
     }
     return dca::core::measure_tube(p_, spec_or_default<TubeProbeSpec>(scene_), scene_.resolution.L0,
-                                   xl, xr);
+                                   xl, xr, search_radius_);
   }
 }
 

@@ -47,17 +47,22 @@ TEST_CASE("TubeProbe: a slit meniscus of known angle is measured back", "[tube]"
   const double L0 = 2.5e-5;
   for (double theta : {30.0, 60.0, 75.0, 110.0, 140.0}) {
     const Particles<2> p = slit_meniscus(theta, L0, 48, 2e-3);
-    const TubeMeasurement m = measure_tube(p, with_defaults<TubeProbeSpec>(), L0, 0.0, 48 * L0);
+    const TubeMeasurement m =
+        measure_tube(p, with_defaults<TubeProbeSpec>(), L0, 0.0, 48 * L0, 9 * L0);
     INFO("theta " << theta << " error " << m.error);
     REQUIRE(m.ok);
     CHECK(m.theta_left == Approx(theta).margin(0.5));
     CHECK(m.theta_right == Approx(theta).margin(0.5));
+    // The near-wall fits see the same circle on a short arc.
+    CHECK(m.local_left == Approx(theta).margin(1.0));
+    CHECK(m.local_right == Approx(theta).margin(1.0));
     CHECK(m.y_contact_left == Approx(2e-3).margin(0.05 * L0));
     CHECK(m.y_contact_right == Approx(2e-3).margin(0.05 * L0));
   }
-  // Too narrow for the excluded layers: an error, not a number.
-  const Particles<2> p = slit_meniscus(60, L0, 6, 2e-3);
-  const TubeMeasurement m = measure_tube(p, with_defaults<TubeProbeSpec>(), L0, 0.0, 6 * L0);
+  // Too narrow for a fit beyond the forces' reach: an error, not a number.
+  const Particles<2> p = slit_meniscus(60, L0, 20, 2e-3);
+  const TubeMeasurement m =
+      measure_tube(p, with_defaults<TubeProbeSpec>(), L0, 0.0, 20 * L0, 9 * L0);
   CHECK_FALSE(m.ok);
   CHECK_FALSE(m.error.empty());
 }

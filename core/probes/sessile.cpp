@@ -26,6 +26,15 @@ class SessileProbe final : public SignalProbe<Dim> {
     s.values = {{"theta_left", m.left.ok ? m.left.theta_deg : nan},
                 {"theta_right", m.right.ok ? m.right.theta_deg : nan},
                 {"theta_mean", m.theta_mean},
+                {"theta_macro", m.macro.ok ? m.macro.theta_deg : nan},
+                {"theta_cap", m.theta_cap},
+                {"rms_macro", m.macro.ok ? m.macro.rms : nan},
+                {"circle_x_macro", m.macro.ok ? m.macro.circle_x : nan},
+                {"circle_y_macro", m.macro.ok ? m.macro.circle_y : nan},
+                {"circle_r_macro", m.macro.ok ? m.macro.circle_r : nan},
+                {"n_macro", static_cast<double>(m.macro.n)},
+                {"height", m.height},
+                {"area", m.area},
                 {"rms_left", m.left.ok ? m.left.rms : nan},
                 {"rms_right", m.right.ok ? m.right.rms : nan},
                 {"x_contact_left", m.left.ok ? m.left.x_contact : nan},
@@ -44,14 +53,17 @@ class SessileProbe final : public SignalProbe<Dim> {
                 {"kinetic_energy", m.kinetic_energy},
                 {"v_rms", m.v_rms}};
     // A failed fit adds nothing: the steady test needs measured angles.
-    if (std::isfinite(m.theta_mean)) this->add(s.t, m.theta_mean, 0.0);
+    if (m.macro.ok) this->add(s.t, m.macro.theta_deg, 0.0);
   }
 
+  // theta_s is the macroscopic angle; theta_local the near-wall fits' mean.
   void summary(RunResult& res) override {
     const auto st = this->window_stats(res);
     for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
-                          "x_contact_right", "foot_left", "foot_right"})
+                          "x_contact_right", "foot_left", "foot_right", "theta_cap", "rms_macro",
+                          "height", "area"})
       res.summary[k] = this->window_mean(res, k);
+    res.summary["theta_local"] = this->window_mean(res, "theta_mean");
     res.summary["theta_s"] = st.n ? st.mean : std::numeric_limits<double>::quiet_NaN();
     res.summary["theta_std"] = st.std;
   }

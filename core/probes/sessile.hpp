@@ -17,8 +17,8 @@ class Probe;
 struct SessileProbeSpec {
   static constexpr std::string_view kKey = "sessile";
   static constexpr std::string_view kSteadySignal = "theta";  // what /stop/steady watches
-  double every, surface_threshold, exclude_layers, fit_height_over_L0;
-  static constexpr std::array<ParamSpec<SessileProbeSpec>, 4> kParams{{
+  double every, surface_threshold, exclude_layers, fit_height_over_L0, macro_from_over_L0;
+  static constexpr std::array<ParamSpec<SessileProbeSpec>, 5> kParams{{
       {"every", "steps", 50.0, 1.0, 1e9, false, true, "sampling cadence", &SessileProbeSpec::every},
       {"surface_threshold", "-", 0.75, 0.0, 1.0, true, false,
        "kernel sum below which a liquid particle is on the interface",
@@ -28,6 +28,10 @@ struct SessileProbeSpec {
       {"fit_height_over_L0", "L0", 10.0, 1.0, 1000.0, false, false,
        "height of the fitted interface above the excluded band",
        &SessileProbeSpec::fit_height_over_L0},
+      {"macro_from_over_L0", "L0", 0.0, 0.0, 1000.0, false, false,
+       "macroscopic angle: the cap's interface from this height above the wall (0: the forces' "
+       "reach)",
+       &SessileProbeSpec::macro_from_over_L0},
   }};
 };
 

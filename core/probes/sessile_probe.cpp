@@ -45,10 +45,48 @@ SessileSide fit_side(const std::vector<Eigen::Vector2d>& pts, double y_wall, boo
   return s;
 }
 
+// One circle through the whole cap's interface, met with the wall line y_wall
+// under the liquid: cos(theta) = (y_wall - yc) / R.
+SessileMacro fit_macro(const std::vector<Eigen::Vector2d>& pts, double y_wall) {
+  SessileMacro s;
+  s.n = pts.size();
+  try {
+    const CircleFit f = fit_circle(pts);
+    const Circle& c = f.circle;
+    const double q = (y_wall - c.yc) / c.R;
+    if (std::abs(q) > 1) throw std::invalid_argument("the macroscopic circle does not meet the wall");
+    s.theta_deg = std::acos(q) * 180.0 / std::numbers::pi;
+    s.rms = f.rms;
+    s.circle_x = c.xc;
+    s.circle_y = c.yc;
+    s.circle_r = c.R;
+    s.ok = true;
+  } catch (const std::invalid_argument& e) {
+    s.error = e.what();
+  }
+  return s;
+}
+
 }  // namespace
 
+double cap_angle_deg(double area, double height) {
+  if (!(area > 0) || !(height > 0)) return std::numeric_limits<double>::quiet_NaN();
+  // (1 - cos t)^2 / (t - sin t cos t) rises from 0 (t -> 0) to 4/pi (t = pi).
+  const double r = height * height / area;
+  auto f = [](double t) {
+    return (1 - std::cos(t)) * (1 - std::cos(t)) / (t - std::sin(t) * std::cos(t));
+  };
+  if (r >= f(std::numbers::pi)) return 180.0;
+  double lo = 1e-9, hi = std::numbers::pi;
+  for (int k = 0; k < 200 && hi - lo > 1e-14; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) < r ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi) * 180.0 / std::numbers::pi;
+}
+
 SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec& spec, double L0,
-                                   double y_wall) {
+                                   double y_wall, double reach) {
   SessileMeasurement m;
   m.y_wall = y_wall;
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
@@ -76,17 +114,30 @@ SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec
     const int b = std::min(nbins - 1, static_cast<int>(phi / (2 * std::numbers::pi) * nbins));
     if (d.norm() > best_r[b]) best_r[b] = d.norm(), best[b] = static_cast<int>(i);
   }
-  std::vector<Eigen::Vector2d> left, right;
+  std::vector<Eigen::Vector2d> left, right, cap;
   const double y_top = y_cut + spec.fit_height_over_L0 * L0;
+  const double y_macro =
+      y_wall + (spec.macro_from_over_L0 > 0 ? spec.macro_from_over_L0 * L0 : reach);
   for (int b = 0; b < nbins; ++b) {
     if (best[b] < 0) continue;
     ++m.interface_points;
     const Eigen::Vector2d& x = p.x[best[b]];
+    if (x[1] >= y_macro) cap.push_back(x);
     if (x[1] > y_top) continue;
     (x[0] < c[0] ? left : right).push_back(x);
   }
   m.left = fit_side(left, y_wall, false);
   m.right = fit_side(right, y_wall, true);
+  m.macro = fit_macro(cap, y_wall);
+
+  double y_max = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid) continue;
+    m.area += p.m[i] / p.rho[i];
+    y_max = std::max(y_max, p.x[i][1]);
+  }
+  m.height = y_max + 0.5 * L0 - y_wall;
+  m.theta_cap = cap_angle_deg(m.area, m.height);
 
   // Foot: liquid in the excluded band beyond a contact point.
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -10,6 +10,15 @@
 // line and the circle's tangent at their intersection, through the liquid.
 // A foot: liquid in the excluded band reaching more than 2 L0 beyond a fitted
 // contact point; its length is reported (it never enters the fit).
+//
+// That near-wall angle lies inside the wall forces' reach, where the interface
+// bends in the wall's force field; an experimenter reads the angle off the drop
+// as a whole. The macroscopic angle (theta_macro, the probe's theta_s) is that
+// of one circle fitted to the whole cap's interface from macro_from above the
+// wall (default: the forces' reach) up, met with the wall line. An independent
+// check from the same particles (theta_cap): the circular cap whose area
+// (sum of m/rho of the liquid) and height (top liquid particle + L0/2 above the
+// wall) are the drop's, (1 - cos t)^2 / (t - sin t cos t) = h^2 / A.
 #pragma once
 
 #include <array>
@@ -29,15 +38,30 @@ struct SessileSide {
   std::string error;  // why the side could not be measured
 };
 
+struct SessileMacro {
+  bool ok = false;
+  double theta_deg = 0, rms = 0;
+  double circle_x = 0, circle_y = 0, circle_r = 0;
+  std::size_t n = 0;
+  std::string error;
+};
+
 struct SessileMeasurement {
   SessileSide left, right;
-  double theta_mean = 0;  // mean of the measured sides
+  double theta_mean = 0;  // mean of the measured sides (the near-wall angle)
+  SessileMacro macro;
+  double theta_cap = 0;               // cap of the drop's area and height (degrees; NaN if none)
+  double height = 0, area = 0;        // the drop's (m, m^2)
   double y_wall = 0, kinetic_energy = 0, v_rms = 0;
   std::size_t interface_points = 0;
 };
 
-// p.ksum must hold the kernel sums of the current state.
+// p.ksum must hold the kernel sums of the current state; reach (m) is the
+// longest range of the forces, the default start of the macroscopic fit.
 SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec& spec, double L0,
-                                   double y_wall);
+                                   double y_wall, double reach);
+
+// The angle (degrees) of the circular cap of area A and height h on a line.
+double cap_angle_deg(double area, double height);
 
 }  // namespace dca::core

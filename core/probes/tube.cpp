@@ -65,6 +65,7 @@ class TubeProbe final : public Probe<Dim> {
       th_t_.push_back(t);
       tl_.push_back(m.theta_left);
       tr_.push_back(m.theta_right);
+      loc_.push_back(0.5 * (m.local_left + m.local_right));  // NaN where a near-wall fit failed
       if (v_sub_ > 0) cav_.push_back(ca), vtv_.push_back(vt);
       // Liquid on a wall above the fitted contact line: a film (left when receding).
       film_.push_back(
@@ -73,6 +74,8 @@ class TubeProbe final : public Probe<Dim> {
     s.values = {{"theta_left", m.ok ? m.theta_left : kNan},
                 {"theta_right", m.ok ? m.theta_right : kNan},
                 {"theta_mean", m.ok ? m.theta_mean : kNan},
+                {"local_left", m.local_left},
+                {"local_right", m.local_right},
                 {"y_contact_left", m.ok ? m.y_contact_left : kNan},
                 {"y_contact_right", m.ok ? m.y_contact_right : kNan},
                 {"y_first_left", m.y_first_left},
@@ -128,7 +131,10 @@ class TubeProbe final : public Probe<Dim> {
     auto tail = [k0](std::vector<double>& v) {
       if (k0 > 0 && k0 < v.size()) v.erase(v.begin(), v.begin() + static_cast<long>(k0));
     };
-    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_}) tail(*v);
+    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_, &loc_}) tail(*v);
+    std::vector<double> loc;
+    for (const double v : loc_)
+      if (std::isfinite(v)) loc.push_back(v);
     const MeanError e = mean_error_autocorrelated(th_);
     res.summary["theta_d"] = e.mean;
     res.summary["theta_d_stderr"] = e.std_error;
@@ -136,6 +142,9 @@ class TubeProbe final : public Probe<Dim> {
     res.summary["theta_d_tau"] = e.tau;
     res.summary["theta_left"] = mean_error_autocorrelated(tl_).mean;
     res.summary["theta_right"] = mean_error_autocorrelated(tr_).mean;
+    res.summary["theta_local"] = loc.empty() ? kNan : mean_error_autocorrelated(loc).mean;
+    // At rest the meniscus angle is the static one.
+    if (v_sub_ == 0) res.summary["theta_s"] = e.mean;
     res.summary["samples"] = static_cast<double>(th_.size());
     res.summary["ca"] = cav_.empty() ? 0.0 : mean_error_autocorrelated(cav_).mean;
     res.summary["v_t"] = vtv_.empty() ? 0.0 : mean_error_autocorrelated(vtv_).mean;
@@ -164,7 +173,7 @@ class TubeProbe final : public Probe<Dim> {
   double eta_, v_sub_, settle_;
   std::deque<Contact> contacts_;  // within speed_window of the last sample
   // The stable samples (th_t_: their times), which the summary averages.
-  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_;
+  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_, loc_;
   std::size_t steady_from_ = 0;  // with stop_window: the summary averages from here
 };
 

@@ -19,11 +19,12 @@ struct TubeProbeSpec {
   static constexpr std::string_view kSteadySignal =
       "";  // its own stop rule (stop_*), not /stop/steady
   double every, exclude_layers, speed_window, skip_travel, speed_tol, gamma, stop_stderr,
-      stop_min_samples, stop_window;
-  static constexpr std::array<ParamSpec<TubeProbeSpec>, 9> kParams{{
+      stop_min_samples, stop_window, macro_from_over_L0, local_width_over_L0;
+  static constexpr std::array<ParamSpec<TubeProbeSpec>, 11> kParams{{
       {"every", "steps", 100.0, 1.0, 1e9, false, true, "sampling cadence", &TubeProbeSpec::every},
       {"exclude_layers", "L0", 3.0, 0.0, 100.0, false, false,
-       "liquid columns next to each wall left out of the fit", &TubeProbeSpec::exclude_layers},
+       "near-wall angle: liquid columns next to each wall left out of its fit",
+       &TubeProbeSpec::exclude_layers},
       {"speed_window", "s", 1e-3, 0.0, 1e3, true, false,
        "contact-line speed: least-squares slope over this window", &TubeProbeSpec::speed_window},
       {"skip_travel", "m", 3e-4, 0.0, 1.0, false, false,
@@ -42,6 +43,12 @@ struct TubeProbeSpec {
        "steady stop: compare the last two windows of this length (0 = the two halves of "
        "all stable samples)",
        &TubeProbeSpec::stop_window},
+      {"macro_from_over_L0", "L0", 0.0, 0.0, 1000.0, false, false,
+       "macroscopic angle: the meniscus from this far from each wall (0: the forces' reach)",
+       &TubeProbeSpec::macro_from_over_L0},
+      {"local_width_over_L0", "L0", 10.0, 1.0, 1000.0, false, false,
+       "near-wall angle: width of the interface fitted beyond the excluded columns",
+       &TubeProbeSpec::local_width_over_L0},
   }};
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -9,15 +10,44 @@
 
 namespace dca::core {
 
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// The circle's angle with the vertical wall x = xw, at the intersection nearest
+// y_end (the interface's end there); y_contact gets that intersection's height.
+double wall_angle(const Circle& c, double xw, bool left, double y_end, double& y_contact) {
+  const double dy = std::sqrt(std::max(0.0, c.R * c.R - (xw - c.xc) * (xw - c.xc)));
+  const bool upper = std::abs(c.yc + dy - y_end) <= std::abs(c.yc - dy - y_end);
+  const ContactAngle a = contact_angle_vertical(c, xw, left, upper);
+  y_contact = a.y_contact;
+  return a.theta_deg;
+}
+
+// A near-wall circle through pts (ordered from the wall outwards), met with the wall.
+double local_angle(const std::vector<Eigen::Vector2d>& pts, double xw, bool left) {
+  if (pts.size() < 3) return kNan;
+  try {
+    double y = 0;
+    return wall_angle(fit_circle(pts).circle, xw, left, pts.front()[1], y);
+  } catch (const std::invalid_argument&) {
+    return kNan;
+  }
+}
+
+}  // namespace
+
 TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, double L0,
-                             double x_left, double x_right) {
+                             double x_left, double x_right, double reach) {
   TubeMeasurement m;
   m.x_wall_left = x_left;
   m.x_wall_right = x_right;
-  const double x0 = x_left + spec.exclude_layers * L0, x1 = x_right - spec.exclude_layers * L0;
-  const int nb = static_cast<int>(std::floor((x1 - x0) / L0));
-  if (nb < 3) {
-    m.error = "the channel is too narrow for the excluded layers";
+  // Column k spans [x_left + k L0, x_left + (k + 1) L0).
+  const int nb = static_cast<int>(std::floor((x_right - x_left) / L0 + 1e-9));
+  const double from = spec.macro_from_over_L0 > 0 ? spec.macro_from_over_L0 * L0 : reach;
+  const int k0 = static_cast<int>(std::ceil(from / L0 - 1e-9)), k1 = nb - k0;  // macro: [k0, k1)
+  if (k1 - k0 < 3) {
+    m.error = "the channel is too narrow for a macroscopic fit beyond the forces' reach";
     return m;
   }
   std::vector<int> top(nb, -1);
@@ -27,13 +57,24 @@ TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, d
     const double x = p.x[i][0], y = p.x[i][1];
     if (x - x_left < 1.5 * L0) m.y_first_left = std::max(m.y_first_left, y);
     if (x_right - x < 1.5 * L0) m.y_first_right = std::max(m.y_first_right, y);
-    if (x < x0 || x >= x0 + nb * L0) continue;
-    const int b = std::min(nb - 1, static_cast<int>((x - x0) / L0));
+    if (x < x_left || x >= x_left + nb * L0) continue;
+    const int b = std::min(nb - 1, static_cast<int>((x - x_left) / L0));
     if (top[b] < 0 || y > p.x[top[b]][1]) top[b] = static_cast<int>(i);
   }
-  std::vector<Eigen::Vector2d> pts;
-  for (int b = 0; b < nb; ++b)
-    if (top[b] >= 0) pts.push_back(p.x[top[b]]);
+  auto columns = [&](int a, int b) {  // the interface points of columns [a, b)
+    std::vector<Eigen::Vector2d> pts;
+    for (int k = std::max(a, 0); k < std::min(b, nb); ++k)
+      if (top[k] >= 0) pts.push_back(p.x[top[k]]);
+    return pts;
+  };
+  const int e = static_cast<int>(std::lround(spec.exclude_layers));
+  const int w = static_cast<int>(std::lround(spec.local_width_over_L0));
+  m.local_left = local_angle(columns(e, e + w), x_left, true);
+  std::vector<Eigen::Vector2d> rl = columns(nb - e - w, nb - e);
+  std::reverse(rl.begin(), rl.end());
+  m.local_right = local_angle(rl, x_right, false);
+
+  const std::vector<Eigen::Vector2d> pts = columns(k0, k1);
   m.n = pts.size();
   if (pts.size() < 3) {
     m.error = "fewer than 3 interface points";
@@ -42,16 +83,8 @@ TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, d
   try {
     const CircleFit f = fit_circle(pts);
     const Circle& c = f.circle;
-    // The contact line on each wall: the intersection nearest the interface's end.
-    auto wall_angle = [&](double xw, bool left, double y_end, double& y_contact) {
-      const double dy = std::sqrt(std::max(0.0, c.R * c.R - (xw - c.xc) * (xw - c.xc)));
-      const bool upper = std::abs(c.yc + dy - y_end) <= std::abs(c.yc - dy - y_end);
-      const ContactAngle a = contact_angle_vertical(c, xw, left, upper);
-      y_contact = a.y_contact;
-      return a.theta_deg;
-    };
-    m.theta_left = wall_angle(x_left, true, pts.front()[1], m.y_contact_left);
-    m.theta_right = wall_angle(x_right, false, pts.back()[1], m.y_contact_right);
+    m.theta_left = wall_angle(c, x_left, true, pts.front()[1], m.y_contact_left);
+    m.theta_right = wall_angle(c, x_right, false, pts.back()[1], m.y_contact_right);
     m.theta_mean = 0.5 * (m.theta_left + m.theta_right);
     const double xm = 0.5 * (x_left + x_right);
     const double dy = std::sqrt(std::max(0.0, c.R * c.R - (xm - c.xc) * (xm - c.xc)));

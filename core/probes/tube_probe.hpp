@@ -1,9 +1,13 @@
 // Capillary-tube meniscus probe (docs/model.md scene 3; Bao et al. Sec. 3.2). The
 // interface is the top liquid particle of each column of width L0 between the
-// walls, leaving out the first exclude_layers columns next to each wall (the
-// paper excludes the first three liquid layers); one circle is fitted to it
-// (geometric least squares) and theta_d is its angle with each wall, through the
-// liquid (contact_angle_vertical). The contact line on each wall is the circle's
+// walls. The macroscopic angle (theta_d): one circle (geometric least squares)
+// through the columns at least macro_from (default: the forces' reach) from
+// either wall, outside the wall's force field, met with each wall through the
+// liquid (contact_angle_vertical), the same definition as the sessile probe's.
+// The near-wall angle (theta_local): on each wall a circle through the columns
+// from exclude_layers to exclude_layers + local_width from it (the paper
+// excludes the first three liquid layers), as the sessile probe's near-wall
+// fit. The contact line on each wall is the macroscopic circle's
 // intersection with the wall nearest the interface's end there; its speed v_t is
 // the least-squares slope of that height over the samples of the last
 // speed_window seconds, and Ca = eta |v_t| / gamma with gamma from the
@@ -28,6 +32,7 @@ struct TubeMeasurement {
   bool ok = false;
   std::string error;
   double theta_left = 0, theta_right = 0, theta_mean = 0;  // degrees, through the liquid
+  double local_left = 0, local_right = 0;  // the near-wall fits (degrees; NaN where they fail)
   double y_contact_left = 0, y_contact_right = 0;          // contact-line heights (m)
   double y_apex = 0;           // the fitted circle's height at mid-channel
   double radius = 0, rms = 0;  // signed radius: > 0 for a meniscus concave up (theta < 90)
@@ -37,8 +42,9 @@ struct TubeMeasurement {
   std::size_t n = 0;
 };
 
-// x_left, x_right: the walls' surfaces facing the liquid.
+// x_left, x_right: the walls' surfaces facing the liquid; reach (m) the
+// forces' longest range, the default start of the macroscopic fit.
 TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, double L0,
-                             double x_left, double x_right);
+                             double x_left, double x_right, double reach);
 
 }  // namespace dca::core
