@@ -178,6 +178,15 @@ TEST_CASE("parse_scene: bad inputs name their JSON path", "[scene][errors]") {
        "/geometry/blocks", "non-empty array"},
       {"block without cells", [](json& j) { j["geometry"]["blocks"][0].erase("cells"); },
        "/geometry/blocks/0/cells", "required"},
+      {"two blocks in the same place",
+       [](json& j) { j["geometry"]["blocks"].push_back(j["geometry"]["blocks"][0]); },
+       "/geometry/blocks/1", "overlaps block 0"},
+      {"a solid block half inside a liquid one",
+       [](json& j) {
+         j["geometry"]["blocks"].push_back(
+             {{"phase", "solid"}, {"origin", {5e-5, 5e-5}}, {"cells", {4, 4}}});
+       },
+       "/geometry/blocks/1", "overlaps block 0"},
       // Blocks by size and the periodic axis.
       {"block with cells and size",
        [](json& j) {

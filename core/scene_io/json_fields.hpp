@@ -71,22 +71,28 @@ T parse_params(const json& j, const std::string& path, const std::vector<std::st
   T t = with_defaults<T>();
   std::vector<std::string> known(extra);
   for (const auto& s : T::kParams) known.emplace_back(s.name);
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const auto spec = std::find_if(T::kParams.begin(), T::kParams.end(),
-                                   [&](const auto& s) { return s.name == it.key(); });
-    if (spec == T::kParams.end()) {
-      if (std::find(extra.begin(), extra.end(), it.key()) != extra.end()) continue;
-      unknown_key(path, it.key(), known);
+  if constexpr (T::kParams.empty()) {  // (GCC's -Wnonnull sees end() of an empty array used)
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (std::find(extra.begin(), extra.end(), it.key()) == extra.end())
+        unknown_key(path, it.key(), known);
+  } else {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const auto spec = std::find_if(T::kParams.begin(), T::kParams.end(),
+                                     [&](const auto& s) { return s.name == it.key(); });
+      if (spec == T::kParams.end()) {
+        if (std::find(extra.begin(), extra.end(), it.key()) != extra.end()) continue;
+        unknown_key(path, it.key(), known);
+      }
+      const std::string p = path + "/" + it.key();
+      const double x = number_at(it.value(), p);
+      if (!spec->admits(x)) {
+        std::ostringstream msg;
+        msg << "value " << x << " is out of range; allowed " << spec->range_text() << " "
+            << spec->unit << " (" << spec->description << ")";
+        throw SceneError(p, msg.str());
+      }
+      t.*(spec->field) = x;
     }
-    const std::string p = path + "/" + it.key();
-    const double x = number_at(it.value(), p);
-    if (!spec->admits(x)) {
-      std::ostringstream msg;
-      msg << "value " << x << " is out of range; allowed " << spec->range_text() << " "
-          << spec->unit << " (" << spec->description << ")";
-      throw SceneError(p, msg.str());
-    }
-    t.*(spec->field) = x;
   }
   return t;
 }

@@ -192,6 +192,27 @@ Block parse_block(const json& b, const std::string& p, const Scene& s) {
 // /geometry: the particle blocks (by cells, or by size in metres so that a
 // scene keeps its physical size at another L0), the optional periodic x axis,
 // the initial jitter and the escape margin.
+// Two blocks that share space would put particles on top of one another (the
+// run then blows up): refused, naming both. Blocks that only touch are fine.
+void refuse_overlaps(const Scene& s) {
+  const double L0 = s.resolution.L0;
+  for (std::size_t a = 0; a < s.blocks.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b) {
+      const Block &A = s.blocks[a], &B = s.blocks[b];
+      bool overlap = true;
+      for (int d = 0; d < s.dimension && overlap; ++d) {
+        const double lo = std::max(A.origin[d], B.origin[d]);
+        const double hi = std::min(A.origin[d] + A.cells[d] * L0, B.origin[d] + B.cells[d] * L0);
+        overlap = hi - lo > 0.5 * L0;
+      }
+      if (overlap)
+        throw SceneError("/geometry/blocks/" + std::to_string(a),
+                         "overlaps block " + std::to_string(b) +
+                             ": blocks may touch but not share space (their particles would "
+                             "coincide)");
+    }
+}
+
 void parse_geometry(const json& g, Scene& s) {
   check_keys(g, "/geometry", {"blocks", "domain_margin", "jitter", "seed", "periodic_x"});
   if (g.contains("jitter")) {
@@ -222,6 +243,7 @@ void parse_geometry(const json& g, Scene& s) {
     throw SceneError("/geometry/blocks", "required: a non-empty array of blocks");
   for (std::size_t k = 0; k < g["blocks"].size(); ++k)
     s.blocks.push_back(parse_block(g["blocks"][k], "/geometry/blocks/" + std::to_string(k), s));
+  refuse_overlaps(s);
 }
 
 }  // namespace
