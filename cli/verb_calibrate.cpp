@@ -79,11 +79,14 @@ void print_gamma(const json& j) {
 void print_theta(const json& j, double L0) {
   std::printf("contact-angle calibration (%s, alpha1 = %.4g J)\n",
               j["scene"].get<std::string>().c_str(), num(j["alpha1"]));
-  std::printf("%12s %9s %9s %9s %8s %9s %9s %8s %8s  %s\n", "alpha2 [J]", "theta_s", "left",
-              "right", "+-", "rms [L0]", "foot[L0]", "steps", "wall [s]", "termination");
+  // theta_s is the macroscopic angle, cap its check, local L / R the near-wall fits.
+  std::printf("%12s %9s %8s %9s %9s %8s %9s %9s %8s %8s  %s\n", "alpha2 [J]", "theta_s", "+-",
+              "cap", "local L", "local R", "rms [L0]", "foot[L0]", "steps", "wall [s]",
+              "termination");
   for (const auto& p : j["points"])
-    std::printf("%12.4g %9.2f %9.2f %9.2f %8.2f %9.2f %9.1f %8ld %8.1f  %s\n", num(p["alpha2"]),
-                num(p["theta_s"]), num(p["theta_left"]), num(p["theta_right"]), num(p["theta_std"]),
+    std::printf("%12.4g %9.2f %8.2f %9.2f %9.2f %8.2f %9.2f %9.1f %8ld %8.1f  %s\n",
+                num(p["alpha2"]), num(p["theta_s"]), num(p["theta_std"]),
+                num(p.value("theta_cap", json())), num(p["theta_left"]), num(p["theta_right"]),
                 0.5 * (num(p["rms_left"]) + num(p["rms_right"])) / L0,
                 std::max(num(p["foot_left"]), num(p["foot_right"])) / L0, p["steps"].get<long>(),
                 num(p["wall_s"]), p["termination"].get<std::string>().c_str());

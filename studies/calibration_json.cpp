@@ -56,6 +56,8 @@ json to_json(const ContactAngleResult& res) {
     pts.push_back({{"alpha2", p.alpha2},
                    {"theta_s", num(p.theta_s)},
                    {"theta_std", num(p.theta_std)},
+                   {"theta_local", num(p.theta_local)},
+                   {"theta_cap", num(p.theta_cap)},
                    {"theta_left", num(p.theta_left)},
                    {"theta_right", num(p.theta_right)},
                    {"rms_left", num(p.rms_left)},

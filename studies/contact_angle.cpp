@@ -25,6 +25,8 @@ ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r) {
   p.theta_s = core::is_failure(r.reason) ? nan : get("theta_s");
   p.theta_std = get("theta_std");
   p.theta_left = get("theta_left");
+  p.theta_local = get("theta_local");
+  p.theta_cap = get("theta_cap");
   p.theta_right = get("theta_right");
   p.rms_left = get("rms_left");
   p.rms_right = get("rms_right");

@@ -19,7 +19,10 @@ namespace dca::studies {
 std::vector<double> default_alpha2_fractions();
 
 struct ContactAnglePoint {
+  // theta_s the macroscopic angle; theta_local and its sides the near-wall fits;
+  // theta_cap the cap of the drop's area and height (NaN where the probe has none).
   double alpha2 = 0, theta_s = 0, theta_std = 0, theta_left = 0, theta_right = 0;
+  double theta_local = 0, theta_cap = 0;
   double rms_left = 0, rms_right = 0, foot_left = 0, foot_right = 0, wall_s = 0, t = 0;
   long steps = 0;
   std::string termination;
