@@ -59,9 +59,9 @@ class SessileProbe final : public SignalProbe<Dim> {
   // theta_s is the macroscopic angle; theta_local the near-wall fits' mean.
   void summary(RunResult& res) override {
     const auto st = this->window_stats(res);
-    for (const char* k : {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left",
-                          "x_contact_right", "foot_left", "foot_right", "theta_cap", "rms_macro",
-                          "height", "area"})
+    for (const char* k :
+         {"theta_left", "theta_right", "rms_left", "rms_right", "x_contact_left", "x_contact_right",
+          "foot_left", "foot_right", "theta_cap", "rms_macro", "height", "area"})
       res.summary[k] = this->window_mean(res, k);
     res.summary["theta_local"] = this->window_mean(res, "theta_mean");
     res.summary["theta_s"] = st.n ? st.mean : std::numeric_limits<double>::quiet_NaN();

@@ -54,7 +54,8 @@ SessileMacro fit_macro(const std::vector<Eigen::Vector2d>& pts, double y_wall) {
     const CircleFit f = fit_circle(pts);
     const Circle& c = f.circle;
     const double q = (y_wall - c.yc) / c.R;
-    if (std::abs(q) > 1) throw std::invalid_argument("the macroscopic circle does not meet the wall");
+    if (std::abs(q) > 1)
+      throw std::invalid_argument("the macroscopic circle does not meet the wall");
     s.theta_deg = std::acos(q) * 180.0 / std::numbers::pi;
     s.rms = f.rms;
     s.circle_x = c.xc;

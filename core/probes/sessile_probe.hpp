@@ -50,8 +50,8 @@ struct SessileMeasurement {
   SessileSide left, right;
   double theta_mean = 0;  // mean of the measured sides (the near-wall angle)
   SessileMacro macro;
-  double theta_cap = 0;               // cap of the drop's area and height (degrees; NaN if none)
-  double height = 0, area = 0;        // the drop's (m, m^2)
+  double theta_cap = 0;         // cap of the drop's area and height (degrees; NaN if none)
+  double height = 0, area = 0;  // the drop's (m, m^2)
   double y_wall = 0, kinetic_energy = 0, v_rms = 0;
   std::size_t interface_points = 0;
 };

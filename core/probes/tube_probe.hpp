@@ -33,8 +33,8 @@ struct TubeMeasurement {
   std::string error;
   double theta_left = 0, theta_right = 0, theta_mean = 0;  // degrees, through the liquid
   double local_left = 0, local_right = 0;  // the near-wall fits (degrees; NaN where they fail)
-  double y_contact_left = 0, y_contact_right = 0;          // contact-line heights (m)
-  double y_apex = 0;           // the fitted circle's height at mid-channel
+  double y_contact_left = 0, y_contact_right = 0;  // contact-line heights (m)
+  double y_apex = 0;                               // the fitted circle's height at mid-channel
   double radius = 0, rms = 0;  // signed radius: > 0 for a meniscus concave up (theta < 90)
   double y_first_left = 0, y_first_right = 0;  // top liquid particle within 1.5 L0 of each wall
   double circle_x = 0, circle_y = 0;           // the fitted circle's centre (m), for figures

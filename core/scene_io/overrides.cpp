@@ -15,10 +15,11 @@ nlohmann::json& array_element(nlohmann::json& array, const std::string& part,
                               const std::string& path) {
   const bool digits = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
   if (!digits || part.size() > 9 || std::stoul(part) >= array.size())
-    throw SceneError(path, "override index '" + part + "' into an array of " +
-                               std::to_string(array.size()) + " elements" +
-                               (array.empty() ? std::string(" (nothing to change)")
-                                              : ": allowed 0 to " + std::to_string(array.size() - 1)));
+    throw SceneError(
+        path, "override index '" + part + "' into an array of " + std::to_string(array.size()) +
+                  " elements" +
+                  (array.empty() ? std::string(" (nothing to change)")
+                                 : ": allowed 0 to " + std::to_string(array.size() - 1)));
   return array[std::stoul(part)];
 }
 

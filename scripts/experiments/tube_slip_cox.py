@@ -69,6 +69,7 @@ def main():
     print(f"one lambda for all runs: {lam * 1e6:.3g} um, rms misfit {rms:.2f} deg")
     # A second form, ln(L / (c Ls + lambda)): how much of the set slip the
     # contact line sees (c = 1 is the form above).
+
     def sse2(c, log_lam):
         lam2 = math.exp(log_lam)
         return sum((cox(theta_s, r["ca"], math.log(L / (c * r["Ls"] + lam2))) - r["theta"]) ** 2
