@@ -77,12 +77,16 @@ void print_gamma(const json& j) {
 }
 
 void print_theta(const json& j, double L0) {
-  std::printf("contact-angle calibration (%s, alpha1 = %.4g J)\n",
-              j["scene"].get<std::string>().c_str(), num(j["alpha1"]));
-  // theta_s is the macroscopic angle, cap its check, local L / R the near-wall fits.
+  std::printf("contact-angle calibration (%s, %s, alpha1 = %.4g J)\n",
+              j["scene"].get<std::string>().c_str(),
+              j.value("geometry", "sessile") == "tube" ? "tube at rest" : "sessile drop",
+              num(j["alpha1"]));
+  // theta_s is the macroscopic angle, cap its check; on the drop L / R are the
+  // near-wall fits, in the tube the macroscopic circle's angle at each wall.
+  const bool tube = j.value("geometry", "sessile") == "tube";
   std::printf("%12s %9s %8s %9s %9s %8s %9s %9s %8s %8s  %s\n", "alpha2 [J]", "theta_s", "+-",
-              "cap", "local L", "local R", "rms [L0]", "foot[L0]", "steps", "wall [s]",
-              "termination");
+              "cap", tube ? "wall L" : "local L", tube ? "wall R" : "local R", "rms [L0]",
+              "foot[L0]", "steps", "wall [s]", "termination");
   for (const auto& p : j["points"])
     std::printf("%12.4g %9.2f %8.2f %9.2f %9.2f %8.2f %9.2f %9.1f %8ld %8.1f  %s\n",
                 num(p["alpha2"]), num(p["theta_s"]), num(p["theta_std"]),
@@ -114,6 +118,7 @@ double alpha1_from_calibration(const std::string& path) {
 
 struct CalibrateArgs {
   std::string scene, out, db, alpha1_from;
+  std::string geometry = "sessile";  // contact-angle: the sessile drop or the tube at rest
   bool quick = false;
   std::vector<double> values;  // alpha1 or alpha2
   std::vector<std::string> sets;
@@ -165,8 +170,17 @@ int cmd_calibrate_theta(const CalibrateArgs& a, const Common& c) {
     throw std::invalid_argument("--alpha1 and --alpha1-from exclude each other");
   studies::CalibrationRequest req;
   req.type = studies::StudyType::contact_angle;
-  req.scene_path = scene_file(a, "sessile_droplet", "sessile_droplet_quick");
-  req.sets = a.sets;
+  if (a.geometry == "tube") {
+    if (a.quick)
+      throw std::invalid_argument("--quick is the small sessile drop; not with --geometry tube");
+    // The tube's meniscus at rest: the substrate never moves, 30 ms settle it.
+    req.scene_path =
+        a.scene.empty() ? std::string(DCA_SOURCE_DIR) + "/scenes/capillary_tube.json" : a.scene;
+    req.sets = {"substrate.speed=0", "time.t_max=0.03"};
+  } else {
+    req.scene_path = scene_file(a, "sessile_droplet", "sessile_droplet_quick");
+  }
+  req.sets.insert(req.sets.end(), a.sets.begin(), a.sets.end());
   req.values = a.values;
   req.alpha1 = a.alpha1;
   req.target = a.target;
@@ -215,9 +229,16 @@ void add_surface_tension(CLI::App* cal, CalibrateArgs& a, Common& c) {
 }
 
 void add_contact_angle(CLI::App* cal, CalibrateArgs& a, Common& c) {
-  auto* ca = cal->add_subcommand("contact-angle",
-                                 "alpha2 -> static contact angle with the sessile droplet");
-  ca->add_option("--scene", a.scene, "sessile-droplet scene (default scenes/sessile_droplet.json)")
+  auto* ca = cal->add_subcommand(
+      "contact-angle",
+      "alpha2 -> static contact angle with the sessile droplet or the tube at rest");
+  ca->add_option("--geometry", a.geometry,
+                 "sessile (the drop) or tube (the capillary tube's meniscus at rest, 30 ms); "
+                 "stored with the calibration, for use_calibrations alpha2@sessile / alpha2@tube")
+      ->check(CLI::IsMember({"sessile", "tube"}));
+  ca->add_option("--scene", a.scene,
+                 "scene (default scenes/sessile_droplet.json, or scenes/capillary_tube.json with "
+                 "--geometry tube)")
       ->check(CLI::ExistingFile);
   ca->add_flag("--quick", a.quick, "small droplet (scenes/sessile_droplet_quick.json)");
   ca->add_option("--alpha2", a.values, "alpha2 values in J (default 0.3 ... 0.9 of alpha1)")

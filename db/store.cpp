@@ -372,6 +372,16 @@ std::optional<ResultRecord> Store::latest_calibration(const std::string& kind) {
   return read_result("calibrations", "calibration_runs", "calibration_id", st);
 }
 
+std::optional<ResultRecord> Store::latest_contact_angle_calibration(const std::string& geometry) {
+  Statement st(db_,
+               "SELECT id, study_id, kind, result_json, created FROM calibrations WHERE kind = "
+               "'contact_angle' AND json_valid(result_json) AND "
+               "COALESCE(json_extract(result_json, '$.geometry'), 'sessile') = ? "
+               "ORDER BY id DESC LIMIT 1");
+  st.bind(1, geometry);
+  return read_result("calibrations", "calibration_runs", "calibration_id", st);
+}
+
 std::int64_t Store::store_fit(const ResultRecord& r) {
   return store_result("fits", "fit_runs", "fit_id", r);
 }

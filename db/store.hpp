@@ -114,6 +114,9 @@ class Store {
 
   std::int64_t store_calibration(const ResultRecord& r);
   std::optional<ResultRecord> latest_calibration(const std::string& kind);
+  // The latest contact-angle calibration made in `geometry` ("sessile" or
+  // "tube"); one stored without a geometry (before there was a choice) is sessile.
+  std::optional<ResultRecord> latest_contact_angle_calibration(const std::string& geometry);
   std::int64_t store_fit(const ResultRecord& r);
   std::vector<ResultRecord> fits();
 

@@ -69,6 +69,7 @@ json to_json(const ContactAngleResult& res) {
                    {"wall_s", p.wall_s},
                    {"termination", p.termination}});
   json j = {{"scene", res.scene},
+            {"geometry", res.geometry},
             {"alpha1", res.alpha1},
             {"points", pts},
             {"fit",

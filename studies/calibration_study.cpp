@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/probes/sessile.hpp"
+#include "core/probes/tube.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "studies/calibration_json.hpp"
 
@@ -82,6 +84,7 @@ ContactAngleResult contact_angle_of(const Plan& plan, const StudyReport& rep) {
   const auto& s0 = plan.runs.front().scene;
   auto res = fit_contact_angle(s0.name, s0.forces.pair_force->strengths.alpha1, std::move(pts),
                                plan.spec.target);
+  res.geometry = contact_angle_geometry(s0);
   res.wall_s = rep.wall_s;
   return res;
 }
@@ -135,8 +138,13 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
       throw std::invalid_argument("alpha2: values must be finite and >= 0 J");
   if (!base.forces.pair_force)
     throw std::invalid_argument("the scene has no pair_force to calibrate");
-  if (!base.probe<core::SessileProbeSpec>())
-    throw std::invalid_argument("the scene has no sessile probe (/probes/sessile)");
+  if (!base.probe<core::SessileProbeSpec>() && !base.probe<core::TubeProbeSpec>())
+    throw std::invalid_argument(
+        "the scene has no sessile probe (/probes/sessile) and no tube probe (/probes/tube)");
+  if (base.probe<core::TubeProbeSpec>() && base.substrate && base.substrate->speed != 0)
+    throw std::invalid_argument(
+        "a contact-angle calibration in the tube measures its meniscus at rest: set "
+        "/substrate/speed to 0");
   if (target_theta_deg && !(*target_theta_deg > 0 && *target_theta_deg < 180))
     throw std::invalid_argument("target theta must be in (0, 180) degrees");
   const Plan plan = calibration_plan(base, StudyType::contact_angle, alpha2, target_theta_deg);

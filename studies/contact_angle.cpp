@@ -1,5 +1,7 @@
 #include "studies/contact_angle.hpp"
 
+#include "core/probes/tube.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,7 +25,7 @@ ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto get = [&](const char* key) { return r.summary.count(key) ? r.summary.at(key) : nan; };
   p.theta_s = core::is_failure(r.reason) ? nan : get("theta_s");
-  p.theta_std = get("theta_std");
+  p.theta_std = r.summary.count("theta_std") ? get("theta_std") : get("theta_d_std");
   p.theta_left = get("theta_left");
   p.theta_local = get("theta_local");
   p.theta_cap = get("theta_cap");
@@ -33,6 +35,10 @@ ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r) {
   p.foot_left = get("foot_left");
   p.foot_right = get("foot_right");
   return p;
+}
+
+std::string contact_angle_geometry(const core::Scene& scene) {
+  return scene.probe<core::TubeProbeSpec>() ? "tube" : "sessile";
 }
 
 ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,

@@ -30,6 +30,7 @@ struct ContactAnglePoint {
 
 struct ContactAngleResult {
   std::string scene;
+  std::string geometry = "sessile";  // the scene's probe: "sessile" or "tube" (at rest)
   double alpha1 = 0;
   std::vector<ContactAnglePoint> points;
   calibration::LinearFit fit;  // cos(theta_s) against alpha2
@@ -44,6 +45,9 @@ ContactAngleResult calibrate_contact_angle(const core::Scene& base,
                                            const StudyProgressFn& progress = {});
 
 ContactAnglePoint contact_angle_point(double alpha2, const core::RunResult& r);
+// The geometry a contact-angle calibration measures in: "tube" for a scene with
+// the tube probe (its meniscus at rest), else "sessile".
+std::string contact_angle_geometry(const core::Scene& scene);
 ContactAngleResult fit_contact_angle(const std::string& scene, double alpha1,
                                      std::vector<ContactAnglePoint> points,
                                      std::optional<double> target_theta_deg);

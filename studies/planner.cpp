@@ -98,9 +98,13 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
   for (const auto& name : spec.use_calibrations) {
     if (!store)
       throw SpecError(label + ": /use_calibrations needs a store (--db FILE) holding calibrations");
-    const char* kind = name == "alpha2" ? "contact_angle" : "surface_tension";
-    const auto rec = store->latest_calibration(kind);
-    const std::string where = std::string("the store's latest ") + kind + " calibration";
+    const bool a2 = name.starts_with("alpha2");
+    const char* kind = a2 ? "contact_angle" : "surface_tension";
+    const std::string geometry = a2 && name.size() > 7 ? name.substr(7) : "";
+    const auto rec = geometry.empty() ? store->latest_calibration(kind)
+                                      : store->latest_contact_angle_calibration(geometry);
+    const std::string where = std::string("the store's latest ") + kind + " calibration" +
+                              (geometry.empty() ? "" : " in the " + geometry + " geometry");
     if (!rec)
       throw SpecError(label + ": /use_calibrations: " + where.substr(4) + " is missing: run the " +
                       kind + " study (or dca calibrate --db) first");
@@ -116,10 +120,12 @@ Plan plan_study(const StudySpec& spec, db::Store* store) {
         const double a1 = alpha1_from_calibration(r, where);
         set_param(base, "forces.pair_force.alpha1", a1);
         plan.calibrations["alpha1"] = {{"value", a1}, {"calibration_id", rec->id}};
-      } else if (name == "alpha2") {
+      } else if (a2) {
         const double a2 = alpha2_from_calibration(r, where);
         set_param(base, "forces.pair_force.alpha2", a2);
-        plan.calibrations["alpha2"] = {{"value", a2}, {"calibration_id", rec->id}};
+        plan.calibrations["alpha2"] = {{"value", a2},
+                                       {"calibration_id", rec->id},
+                                       {"geometry", r.value("geometry", "sessile")}};
         if (r.contains("target_theta"))
           plan.calibrations["theta_s"] = {{"value", r["target_theta"]},
                                           {"calibration_id", rec->id}};

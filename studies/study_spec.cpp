@@ -206,9 +206,11 @@ StudySpec parse_study_spec(const json& j, const std::string& base_dir, const std
       for (std::size_t k = 0; k < u.size(); ++k) {
         const std::string p = "/use_calibrations/" + std::to_string(k);
         const std::string name = jf::string_at(u[k], p);
-        if (name != "alpha1" && name != "alpha2" && name != "gamma")
-          throw core::SceneError(
-              p, "unknown calibrated value '" + name + "'; allowed alpha1, alpha2, gamma");
+        if (name != "alpha1" && name != "alpha2" && name != "alpha2@sessile" &&
+            name != "alpha2@tube" && name != "gamma")
+          throw core::SceneError(p, "unknown calibrated value '" + name +
+                                        "'; allowed alpha1, alpha2 (the latest contact-angle "
+                                        "calibration), alpha2@sessile, alpha2@tube, gamma");
         s.use_calibrations.push_back(name);
       }
     }

@@ -301,6 +301,37 @@ TEST_CASE("Study: calibrations are stored with their runs and read by later stud
   CHECK_THROWS_WITH(plan_of(sweep, &store), Catch::Contains("tube probe"));
 }
 
+TEST_CASE("Study: alpha2@sessile and alpha2@tube pick the calibration of that geometry",
+          "[study]") {
+  TempPath t;
+  dca::db::Store store(t.str());
+  auto store_ca = [&](json r) {
+    dca::db::ResultRecord ca;
+    ca.kind = "contact_angle";
+    r["target_theta"] = 65;
+    ca.result_json = r.dump();
+    return store.store_calibration(ca);
+  };
+  // One from before there was a geometry (a sessile drop), a tube one, a newer sessile one.
+  const auto old_sessile = store_ca({{"alpha2_for_target", 2.7e-4}});
+  const auto tube = store_ca({{"alpha2_for_target", 3.1e-4}, {"geometry", "tube"}});
+  json sweep = small_spec("uses");
+  sweep["use_calibrations"] = {"alpha2@sessile"};
+  CHECK(plan_of(sweep, &store).calibrations["alpha2"]["calibration_id"] == old_sessile);
+  sweep["use_calibrations"] = {"alpha2@tube"};
+  Plan p = plan_of(sweep, &store);
+  CHECK(p.calibrations["alpha2"]["calibration_id"] == tube);
+  CHECK(p.calibrations["alpha2"]["geometry"] == "tube");
+  CHECK(at(p, 0, "forces.pair_force.alpha2") == 3.1e-4);
+  const auto new_sessile = store_ca({{"alpha2_for_target", 2.9e-4}, {"geometry", "sessile"}});
+  sweep["use_calibrations"] = {"alpha2"};  // the latest, whatever its geometry
+  CHECK(plan_of(sweep, &store).calibrations["alpha2"]["calibration_id"] == new_sessile);
+  sweep["use_calibrations"] = {"alpha2@tube"};
+  CHECK(plan_of(sweep, &store).calibrations["alpha2"]["calibration_id"] == tube);
+  sweep["use_calibrations"] = {"alpha2@drop"};
+  CHECK_THROWS_WITH(plan_of(sweep, &store), Catch::Contains("alpha2@tube"));
+}
+
 TEST_CASE("Study: a calibration whose measured value does not follow the parameter is refused",
           "[study]") {
   // Over alpha1 = 1e-4 .. 5e-4 the tiny droplets' gamma stays at 0.24-0.25

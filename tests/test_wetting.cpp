@@ -71,6 +71,7 @@ TEST_CASE("SessileDroplet: theta_s falls as alpha2 rises", "[wetting][physics]")
     if (k > 0)
       CHECK(p.theta_s < res.points[k - 1].theta_s - 10.0);  // well beyond the 2-5 deg scatter
   }
+  CHECK(res.geometry == "sessile");
   CHECK(res.points.front().theta_s > 90.0);  // 0.3 alpha1 is hydrophobic
   CHECK(res.points.back().theta_s < 45.0);   // 0.9 alpha1 wets
 }
