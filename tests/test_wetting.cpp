@@ -21,10 +21,13 @@ Scene sessile(std::vector<std::string> sets = {}) {
 
 TEST_CASE("Penetration: a liquid particle inside a solid block stops the run", "[wetting]") {
   // A liquid block overlapping the substrate: the first state check must name it.
+  // A scene file with overlapping blocks is refused when it is read, so the
+  // overlap is made in the parsed scene, as a moving block could make it.
   Scene s =
       sessile({"geometry.blocks=[{\"phase\":\"solid\",\"cells\":[40,10]},"
-               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.0e-4],\"cells\":[8,8]}]",
+               "{\"phase\":\"liquid\",\"origin\":[2.5e-4,2.5e-4],\"cells\":[8,8]}]",
                "time.t_max=0.001"});
+  s.blocks[1].origin[1] = 2.0e-4;
   Simulation<2> sim(s);
   const RunResult r = sim.run();
   CHECK(r.reason == Termination::penetration);
