@@ -159,8 +159,8 @@ struct SubstrateSpec {
 
 struct TimeSpec {
   double dt;  // 0 = adaptive (CFL)
-  double cfl_sound, cfl_force, cfl_viscous, t_max, max_steps;
-  static constexpr std::array<ParamSpec<TimeSpec>, 6> kParams{{
+  double cfl_sound, cfl_force, cfl_viscous, t_max, max_steps, relax, relax_tau;
+  static constexpr std::array<ParamSpec<TimeSpec>, 8> kParams{{
       {"dt", "s", 0.0, 0.0, 1.0, false, false, "fixed time step; 0 = adaptive CFL", &TimeSpec::dt},
       {"cfl_sound", "-", 0.25, 0.0, 1.0, true, false, "dt <= cfl_sound h / (c + v_max)",
        &TimeSpec::cfl_sound},
@@ -170,6 +170,11 @@ struct TimeSpec {
        &TimeSpec::cfl_viscous},
       {"t_max", "s", 0.02, 0.0, 1e3, true, false, "simulated time limit", &TimeSpec::t_max},
       {"max_steps", "-", 1e9, 1.0, 1e12, false, true, "step limit", &TimeSpec::max_steps},
+      {"relax", "s", 0.0, 0.0, 1e3, false, false,
+       "gentle start: damp liquid velocities until this time (0 = off)", &TimeSpec::relax},
+      {"relax_tau", "s", 5e-6, 0.0, 1e3, true, false,
+       "gentle start: velocities decay as exp(-t / relax_tau) while relaxing",
+       &TimeSpec::relax_tau},
   }};
 };
 

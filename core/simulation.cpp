@@ -314,6 +314,13 @@ bool Simulation<Dim>::step() {
   t0 = Clock::now();
   for (long i = 0; i < n; ++i)
     if (p_.phase[i] == Phase::liquid) p_.v[i] += half * p_.a[i];
+  // Gentle start: a lattice released at once rings (V_max/c ~ 1, 20 % compression);
+  // damping the liquid's velocities lets it find its shape quasi-statically first.
+  if (t_ < scene_.time.relax) {
+    const double keep = std::exp(-dt_ / scene_.time.relax_tau);
+    for (long i = 0; i < n; ++i)
+      if (p_.phase[i] == Phase::liquid) p_.v[i] *= keep;
+  }
   t_ += dt_;
   ++steps_;
   const bool ok =

@@ -110,3 +110,19 @@ TEST_CASE("Solids: a moving solid block follows its prescribed velocity", "[wett
       REQUIRE(sim.particles().x[i][1] - y0[sim.particles().id[i]] == Approx(shift).epsilon(1e-9));
   CHECK(shift > 0);
 }
+
+TEST_CASE("Gentle start: damping the first ms calms the lattice's release", "[wetting]") {
+  // Measured on the quick drop over 400 steps: V_max/c 1.36 and 29 % compression
+  // from the bare lattice, 0.25 and 8 % with time.relax = 2 ms at relax_tau 5 us.
+  auto peak = [](const char* relax) {
+    Scene s = sessile({"time.max_steps=400", std::string("time.relax=") + relax});
+    const RunResult r = Simulation<2>(s).run();
+    return std::make_pair(r.summary.at("max_mach"), r.summary.at("max_compression"));
+  };
+  const auto off = peak("0"), on = peak("0.002");
+  CHECK(on.first < 0.5 * off.first);
+  CHECK(on.second < 0.5 * off.second);
+  // Off, the scene keeps its run identity: the keys are not written.
+  CHECK_FALSE(dca::core::scene_to_json(sessile()).at("time").contains("relax"));
+  CHECK(dca::core::scene_to_json(sessile({"time.relax=0.002"})).at("time").contains("relax"));
+}

@@ -105,6 +105,8 @@ json scene_to_json(const Scene& s) {
       st != params_to_json(with_defaults<StabilitySpec>()))
     j["stability"] = st;
   j["time"] = params_to_json(s.time);
+  // Written only when used, so scenes without a gentle start keep their run identity.
+  if (s.time.relax == 0) j["time"].erase("relax"), j["time"].erase("relax_tau");
   if (s.probe_spec)
     std::visit(
         [&](const auto& p) {
