@@ -174,8 +174,7 @@ int cmd_calibrate_theta(const CalibrateArgs& a, const Common& c) {
     if (a.quick)
       throw std::invalid_argument("--quick is the small sessile drop; not with --geometry tube");
     // The tube's meniscus at rest: the substrate never moves, 30 ms settle it.
-    req.scene_path =
-        a.scene.empty() ? std::string(DCA_SOURCE_DIR) + "/scenes/capillary_tube.json" : a.scene;
+    req.scene_path = scene_file(a, "capillary_tube", "capillary_tube");
     req.sets = {"substrate.speed=0", "time.t_max=0.03"};
   } else {
     req.scene_path = scene_file(a, "sessile_droplet", "sessile_droplet_quick");

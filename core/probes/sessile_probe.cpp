@@ -12,6 +12,15 @@
 namespace dca::core {
 namespace {
 
+// The fitted circle and its residual, for figures and diagnostics.
+void keep_circle(SessileSide& s, const CircleFit& f) {
+  s.rms = f.rms;
+  s.circle_x = f.circle.xc;
+  s.circle_y = f.circle.yc;
+  s.circle_r = f.circle.R;
+  s.ok = true;
+}
+
 // The angle is taken from the fitted points' side of the circle, not from which
 // side of the circle the liquid is: a short local arc can bend either way, so
 // the contact point is the wall intersection nearest the lowest fitted point,
@@ -34,11 +43,7 @@ SessileSide fit_side(const std::vector<Eigen::Vector2d>& pts, double y_wall, boo
     if (t[1] < 0) t = -t;
     s.theta_deg = std::atan2(t[1], right ? -t[0] : t[0]) * 180.0 / std::numbers::pi;
     s.x_contact = xp;
-    s.rms = f.rms;
-    s.circle_x = c.xc;
-    s.circle_y = c.yc;
-    s.circle_r = c.R;
-    s.ok = true;
+    keep_circle(s, f);
   } catch (const std::invalid_argument& e) {
     s.error = e.what();
   }
@@ -46,22 +51,16 @@ SessileSide fit_side(const std::vector<Eigen::Vector2d>& pts, double y_wall, boo
 }
 
 // One circle through the whole cap's interface, met with the wall line y_wall
-// under the liquid: cos(theta) = (y_wall - yc) / R.
-SessileMacro fit_macro(const std::vector<Eigen::Vector2d>& pts, double y_wall) {
-  SessileMacro s;
+// under the liquid (contact_angle: cos(theta) = (y_wall - yc) / R).
+SessileSide fit_macro(const std::vector<Eigen::Vector2d>& pts, double y_wall) {
+  SessileSide s;
   s.n = pts.size();
   try {
     const CircleFit f = fit_circle(pts);
-    const Circle& c = f.circle;
-    const double q = (y_wall - c.yc) / c.R;
-    if (std::abs(q) > 1)
-      throw std::invalid_argument("the macroscopic circle does not meet the wall");
-    s.theta_deg = std::acos(q) * 180.0 / std::numbers::pi;
-    s.rms = f.rms;
-    s.circle_x = c.xc;
-    s.circle_y = c.yc;
-    s.circle_r = c.R;
-    s.ok = true;
+    const ContactAngle a = contact_angle(f.circle, y_wall, true);
+    s.theta_deg = a.theta_deg;
+    s.x_contact = a.x_contact;
+    keep_circle(s, f);
   } catch (const std::invalid_argument& e) {
     s.error = e.what();
   }
@@ -92,11 +91,14 @@ SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec
   m.y_wall = y_wall;
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   double mass = 0;
+  double y_max = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.phase[i] != Phase::liquid) continue;
     c += p.m[i] * p.x[i];
     mass += p.m[i];
     m.kinetic_energy += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    m.area += p.m[i] / p.rho[i];
+    y_max = std::max(y_max, p.x[i][1]);
   }
   if (mass <= 0) return m;
   c /= mass;
@@ -131,12 +133,6 @@ SessileMeasurement measure_sessile(const Particles<2>& p, const SessileProbeSpec
   m.right = fit_side(right, y_wall, true);
   m.macro = fit_macro(cap, y_wall);
 
-  double y_max = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.phase[i] != Phase::liquid) continue;
-    m.area += p.m[i] / p.rho[i];
-    y_max = std::max(y_max, p.x[i][1]);
-  }
   m.height = y_max + 0.5 * L0 - y_wall;
   m.theta_cap = cap_angle_deg(m.area, m.height);
 

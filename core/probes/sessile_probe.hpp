@@ -38,19 +38,11 @@ struct SessileSide {
   std::string error;  // why the side could not be measured
 };
 
-struct SessileMacro {
-  bool ok = false;
-  double theta_deg = 0, rms = 0;
-  double circle_x = 0, circle_y = 0, circle_r = 0;
-  std::size_t n = 0;
-  std::string error;
-};
-
 struct SessileMeasurement {
   SessileSide left, right;
   double theta_mean = 0;  // mean of the measured sides (the near-wall angle)
-  SessileMacro macro;
-  double theta_cap = 0;         // cap of the drop's area and height (degrees; NaN if none)
+  SessileSide macro;      // the whole cap's circle (x_contact its right intersection; no foot)
+  double theta_cap = 0;   // cap of the drop's area and height (degrees; NaN if none)
   double height = 0, area = 0;  // the drop's (m, m^2)
   double y_wall = 0, kinetic_energy = 0, v_rms = 0;
   std::size_t interface_points = 0;
