@@ -14,21 +14,48 @@ namespace dca::core {
 // truncated at r_c = cutoff_over_h * h (default 3h, as PySPH). The truncation is not
 // renormalised: in 2D the mass deficit is exp(-q_c^2) (1.2e-4 at 3h) and the
 // gradient-moment deficit exp(-q_c^2)(1 + q_c^2) (1.2e-3 at 3h).
+//
+// With `smooth`, W and its gradient reach zero at r_c: with s = r^2/h^2 and
+// E = exp(-s_c), W = sigma_s (e^{-s} - E (1 + s_c - s)), renormalised so that it
+// integrates to one. A lattice pair at exactly r_c then adds nothing whichever
+// side of r_c its rounded r^2 falls on, and the gradient moment is exact in the
+// continuum (the surface term vanishes with W(r_c)). In 2D at 3h the shape
+// changes by at most 6.2e-3 of W(0).
 template <int Dim>
 struct GaussianKernel {
   double h;
   double cutoff_over_h = 3.0;
+  bool smooth = false;
 
   double support() const { return cutoff_over_h * h; }
+  // E and E (1 + s_c) of the smooth shape; zero when truncated.
+  double shift1() const { return smooth ? std::exp(-cutoff_over_h * cutoff_over_h) : 0.0; }
+  double shift0() const { return shift1() * (1.0 + cutoff_over_h * cutoff_over_h); }
   double sigma() const {
-    if constexpr (Dim == 1) return 1.0 / (h * std::sqrt(std::numbers::pi));
-    if constexpr (Dim == 2) return 1.0 / (std::numbers::pi * h * h);
-    if constexpr (Dim == 3) return 1.0 / (std::pow(std::numbers::pi, 1.5) * h * h * h);
+    double s;
+    if constexpr (Dim == 1) s = 1.0 / (h * std::sqrt(std::numbers::pi));
+    if constexpr (Dim == 2) s = 1.0 / (std::numbers::pi * h * h);
+    if constexpr (Dim == 3) s = 1.0 / (std::pow(std::numbers::pi, 1.5) * h * h * h);
+    return smooth ? s / smooth_norm() : s;
+  }
+  // The smooth shape's integral as a fraction of the untruncated Gaussian's.
+  double smooth_norm() const {
+    const double qc = cutoff_over_h, sc = qc * qc, e = std::exp(-sc);
+    const double k = 2.0 / std::sqrt(std::numbers::pi);
+    if constexpr (Dim == 1) return std::erf(qc) - k * e * (qc + 2.0 * qc * sc / 3.0);
+    if constexpr (Dim == 2) return 1.0 - e * (1.0 + sc + 0.5 * sc * sc);
+    if constexpr (Dim == 3)
+      return std::erf(qc) - k * qc * e - 2.0 * k * e * (qc * sc / 3.0 + 2.0 * qc * sc * sc / 15.0);
   }
   // W at squared distance r2 (caller guarantees r2 < support^2).
-  double w(double r2) const { return sigma() * fast_exp(-r2 / (h * h)); }
+  double w(double r2) const {
+    const double s = r2 / (h * h);
+    return sigma() * (fast_exp(-s) + (shift1() * s - shift0()));
+  }
   // (dW/dr)/r, so that grad_i W_ij = dwdr_over_r * (x_i - x_j).
-  double dwdr_over_r(double r2) const { return -2.0 / (h * h) * w(r2); }
+  double dwdr_over_r(double r2) const {
+    return -2.0 / (h * h) * sigma() * (fast_exp(-r2 / (h * h)) - shift1());
+  }
 };
 
 // Cubic spline W_e of Eq. 15, support 2 h_k:

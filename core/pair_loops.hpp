@@ -15,7 +15,9 @@
 namespace dca::core {
 
 struct PairLoopSetup {
-  double h = 0, support = 0, sigma = 0;  // Gaussian kernel: W = sigma exp(-r^2/h^2), r < support
+  // Gaussian kernel: W = sigma (exp(-s) + shift1 s - shift0), s = r^2/h^2, r < support
+  // (shifts zero when truncated: the sums are then bit-identical to plain exp).
+  double h = 0, support = 0, sigma = 0, shift0 = 0, shift1 = 0;
   int threads = 1;
 };
 

@@ -37,6 +37,7 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
                   const PairLoopSetup& s, std::vector<double>& rho) {
   static_assert(Dim >= 2 && Dim <= 3);
   const Real rk2 = Real(s.support * s.support), ih2 = Real(1.0 / (s.h * s.h));
+  const Real c0 = Real(s.shift0), c1 = Real(s.shift1);
   const Real* X0 = q.x[0].data();
   const Real* X1 = q.x[1].data();
   const Real* X2 = Dim > 2 ? q.x[Dim - 1].data() : nullptr;
@@ -65,7 +66,8 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
             const Real dx2 = xi2 - X2[j];
             r2 += dx2 * dx2;
           }
-          const Real w = M[j] * fast_exp(-r2 * ih2);
+          const Real sq = r2 * ih2;
+          const Real w = M[j] * (fast_exp(-sq) + (c1 * sq - c0));
           sum += ((j < e) & (r2 < rk2)) ? w : Real(0);
         }
       }
@@ -204,7 +206,8 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
 
   constexpr auto kForms = std::index_sequence_for<F...>{};
   const Real rk2 = Real(s.support * s.support), ih2 = Real(1.0 / (s.h * s.h));
-  const Real gw_scale = Real(-2.0 * s.sigma / (s.h * s.h));  // grad W = gw_scale e^{..} dx
+  const Real gw_scale = Real(-2.0 * s.sigma / (s.h * s.h));  // grad W = gw_scale (e^{..} - c1) dx
+  const Real c1 = Real(s.shift1);
   const Real h = Real(s.h);
   constexpr Real kBig = std::numeric_limits<Real>::max();
 
@@ -257,7 +260,7 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
           const Real sj = SOL[j], mj = M[j];
           const Real dv0 = vi0 - V0[j], dv1 = vi1 - V1[j];
           const Real dv2 = Dim > 2 ? vi2 - V2[j] : Real(0);
-          const Real gw = gw_scale * fast_exp(-r2 * ih2);
+          const Real gw = gw_scale * (fast_exp(-r2 * ih2) - c1);
           // Shared quantities, computed once for the forms that need them: one
           // division for the pair force's 1/r and the artificial viscosity's
           // denominator (divisions are the slowest vector instructions here).

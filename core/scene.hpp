@@ -48,8 +48,19 @@ inline constexpr EnumOption<KernelType, 1> kKernelTypeOption{
     "the SPH kernel",
     {{{"gaussian", KernelType::gaussian, "W = sigma exp(-r^2/h^2), cut at cutoff_over_h h"}}}};
 
+enum class KernelCutoff { truncated, smooth };
+inline constexpr EnumOption<KernelCutoff, 2> kKernelCutoffOption{
+    "kernel.cutoff",
+    "kernel cut-off",
+    "how the kernel ends at cutoff_over_h h",
+    {{{"truncated", KernelCutoff::truncated,
+       "W and grad W jump to zero at r_c (the paper's Gaussian, as PySPH)"},
+      {"smooth", KernelCutoff::smooth,
+       "W and grad W shifted to reach zero at r_c, renormalised (no cut-off ties)"}}}};
+
 struct KernelSpec {
   KernelType type = KernelType::gaussian;  // only the Gaussian drives the SPH sums for now
+  KernelCutoff cutoff = KernelCutoff::truncated;
   double cutoff_over_h;
   static constexpr std::array<ParamSpec<KernelSpec>, 1> kParams{{
       {"cutoff_over_h", "-", 3.0, 1.0, 6.0, false, false, "kernel cut-off r_c / h",

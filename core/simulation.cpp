@@ -39,7 +39,8 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   const Scene& scene = scene_;
   if (scene.dimension != Dim) throw SceneError("/dimension", "engine built for another dimension");
   h_ = scene.resolution.h();
-  kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h};
+  kernel_ = GaussianKernel<Dim>{h_, scene.kernel.cutoff_over_h,
+                                scene.kernel.cutoff == KernelCutoff::smooth};
   eos_ = TaitEos{scene.material.rho0, scene.material.sound_speed, scene.material.chi,
                  scene.material.p_floor};
   if (const auto [first, second] = exclusive_clash(scene.forces); !first.empty())
@@ -48,6 +49,7 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   setup_.h = h_;
   setup_.support = kernel_.support();
   setup_.sigma = kernel_.sigma();
+  setup_.shift0 = kernel_.shift0(), setup_.shift1 = kernel_.shift1();
   setup_.threads = threads();
   prepare_forces();
   build_particles();

@@ -110,6 +110,30 @@ void check_gaussian(double cutoff_over_h) {
       CHECK(mom(a, b) == Approx(a == b ? expected_diag : 0.0).margin(tol).epsilon(0));
 }
 
+// The smooth cut-off: W and grad W vanish at r_c and there is no surface term, so
+// the renormalised kernel integrates to one and its gradient moment is -I, both to
+// quadrature round-off (the same 1e-12 margin as above).
+template <int Dim>
+void check_smooth_gaussian(double cutoff_over_h) {
+  const double h = 7.5e-5;
+  const GaussianKernel<Dim> k{h, cutoff_over_h, true};
+  const double rc = k.support();
+  double mass;
+  Eigen::Matrix<double, Dim, Dim> mom;
+  ball_integrals<Dim>([&](double r2) { return k.w(r2); },
+                      [&](double r2) { return k.dwdr_over_r(r2); }, {0.0, rc}, mass, mom);
+  CAPTURE(Dim, cutoff_over_h, mass, mom);
+  constexpr double tol = 1e-12;
+  CHECK(mass == Approx(1.0).margin(tol).epsilon(0));
+  for (int a = 0; a < Dim; ++a)
+    for (int b = 0; b < Dim; ++b)
+      CHECK(mom(a, b) == Approx(a == b ? -1.0 : 0.0).margin(tol).epsilon(0));
+  // At r_c both reach zero up to the cancellation of e^{-s} against its shift
+  // (e^{-s_c} ~ 1e-4 of sigma at 3h, cancelled to ~1e-16 of that).
+  CHECK(std::abs(k.w(rc * rc)) < 1e-15 * k.sigma());
+  CHECK(std::abs(k.dwdr_over_r(rc * rc)) * rc < 1e-15 * k.sigma() / h);
+}
+
 template <int Dim>
 void check_spline() {
   const double h = 1.0;  // scale-free
@@ -143,6 +167,17 @@ TEST_CASE("GaussianKernel: 3D normalisation and gradient moment to truncation er
   for (double qc : {2.0, 3.0, 4.0}) check_gaussian<3>(qc);
 }
 
+TEST_CASE("GaussianKernel: smooth cut-off integrates to one with an exact gradient moment",
+          "[kernel]") {
+  for (double qc : {2.0, 3.0, 4.0}) {
+    check_smooth_gaussian<2>(qc);
+    check_smooth_gaussian<3>(qc);
+  }
+  // Truncated, the shifts are exact zeros: the loops' sums stay those of plain exp.
+  CHECK(GaussianKernel<2>{7.5e-5, 3.0}.shift0() == 0.0);
+  CHECK(GaussianKernel<2>{7.5e-5, 3.0}.shift1() == 0.0);
+}
+
 TEST_CASE("GaussianKernel: sigma_d matches the closed forms and W(0) = sigma_d", "[kernel]") {
   const double h = 7.5e-5;
   // Exact closed forms from docs/model.md (Eq. 7); the only error is the last-bit
@@ -156,15 +191,17 @@ TEST_CASE("GaussianKernel: sigma_d matches the closed forms and W(0) = sigma_d",
 
 TEST_CASE("GaussianKernel: dwdr_over_r is the derivative of w", "[kernel]") {
   const double h = 7.5e-5;
-  const GaussianKernel<2> k{h, 3.0};
-  for (double q : {0.1, 0.5, 1.0, 1.7, 2.5, 2.95}) {
-    const double r = q * h, d = 1e-5 * h;
-    const double fd = (k.w((r + d) * (r + d)) - k.w((r - d) * (r - d))) / (2 * d);
-    const double analytic = k.dwdr_over_r(r * r) * r;
-    CAPTURE(q, fd, analytic);
-    // Central difference: truncation (d^2/6) |W'''| <= 1e-10 * 3 sigma / h and
-    // round-off eps sigma / d ~ 1e-11 sigma / h; 1e-8 sigma/h covers both.
-    CHECK(std::abs(fd - analytic) < 1e-8 * k.sigma() / h);
+  for (const bool smooth : {false, true}) {
+    const GaussianKernel<2> k{h, 3.0, smooth};
+    for (double q : {0.1, 0.5, 1.0, 1.7, 2.5, 2.95}) {
+      const double r = q * h, d = 1e-5 * h;
+      const double fd = (k.w((r + d) * (r + d)) - k.w((r - d) * (r - d))) / (2 * d);
+      const double analytic = k.dwdr_over_r(r * r) * r;
+      CAPTURE(q, fd, analytic);
+      // Central difference: truncation (d^2/6) |W'''| <= 1e-10 * 3 sigma / h and
+      // round-off eps sigma / d ~ 1e-11 sigma / h; 1e-8 sigma/h covers both.
+      CHECK(std::abs(fd - analytic) < 1e-8 * k.sigma() / h);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // the table lists must parse and be written back under the same name.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -44,6 +45,7 @@ void check_table(const dca::core::EnumOption<E, N>& o) {
 TEST_CASE("Options: every table maps names and values one to one", "[options]") {
   using namespace dca::core;
   check_table(kKernelTypeOption);
+  check_table(kKernelCutoffOption);
   check_table(kPrecisionOption);
   check_table(kDensityOption);
   check_table(kWallPressureOption);
@@ -52,7 +54,7 @@ TEST_CASE("Options: every table maps names and values one to one", "[options]") 
   check_table(kInterfacialWeightOption);
   check_table(kPhaseOption);
   check_table(kDirectionOption);
-  CHECK(scene_options().size() == 9);
+  CHECK(scene_options().size() == 10);
 }
 
 TEST_CASE("Options: the pair-law table names each law by its own kName", "[options]") {
@@ -87,7 +89,14 @@ TEST_CASE("Options: every listed value of every scene option parses and is writt
       apply_override(j, o.key + "=" + json(name).dump());
       INFO(o.key << " = " << name);
       const json back = scene_to_json(parse_scene(j));
-      CHECK(at_path(back, o.key) == name);
+      // Options added after run hashes existed are written only when not at their
+      // default (the table's first value), so absent means the default.
+      std::string ptr = "/" + o.key;
+      std::replace(ptr.begin(), ptr.end(), '.', '/');
+      if (back.contains(json::json_pointer(ptr)))
+        CHECK(at_path(back, o.key) == name);
+      else
+        CHECK(name == o.default_name);
     }
   }
   for (const auto& v : kPhaseOption.values) {
@@ -130,4 +139,15 @@ TEST_CASE("Aliases: --set and study specs share one table, and each alias reache
   REQUIRE(s.substrate);
   CHECK(s.substrate->speed == 0.02);
   CHECK(s.substrate->direction == Direction::receding);
+}
+
+TEST_CASE("Options: kernel.cutoff is written only when smooth (run identities stay)",
+          "[options][scene]") {
+  using namespace dca::core;
+  json j = read_json_file(kTube);
+  CHECK_FALSE(scene_to_json(parse_scene(j)).at("kernel").contains("cutoff"));
+  apply_override(j, "kernel.cutoff=\"smooth\"");
+  CHECK(scene_to_json(parse_scene(j)).at("kernel").at("cutoff") == "smooth");
+  apply_override(j, "kernel.cutoff=\"soft\"");
+  CHECK_THROWS_WITH(parse_scene(j), Catch::Contains("/kernel/cutoff"));
 }

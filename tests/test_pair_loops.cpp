@@ -14,6 +14,7 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/fast_exp.hpp"
@@ -36,8 +37,17 @@ struct RefContext {
   ForceContext ctx;
   double h, rc, sigma;
   const WallFrames<2>* frames;  // the run's wall normals and depths (navier wall)
-  double gw(double r2) const { return -2.0 / (h * h) * sigma * std::exp(-r2 / (h * h)); }
+  double e_c = 0;               // smooth cut-off: exp(-rc^2/h^2), else 0 (docs/model.md, Eq. 7)
+  double gw(double r2) const { return -2.0 / (h * h) * sigma * (std::exp(-r2 / (h * h)) - e_c); }
 };
+
+// The 2D Gaussian's sigma and e_c for the scene's cut-off, from docs/model.md.
+std::pair<double, double> reference_sigma(const Scene& s) {
+  const double h = s.resolution.h(), sc = s.kernel.cutoff_over_h * s.kernel.cutoff_over_h;
+  if (s.kernel.cutoff == KernelCutoff::truncated) return {1.0 / (M_PI * h * h), 0.0};
+  const double e = std::exp(-sc);
+  return {1.0 / (M_PI * h * h * (1.0 - e * (1.0 + sc + 0.5 * sc * sc))), e};
+}
 
 // One pair (i, j), r > 0.
 struct RefPair {
@@ -189,7 +199,8 @@ std::vector<Vec<2>> reference_accelerations(const Simulation<2>& sim) {
   const Scene& s = sim.scene();
   const auto& p = sim.particles();
   const double h = s.resolution.h();
-  RefContext c{s, p, {}, h, s.kernel.cutoff_over_h * h, 1.0 / (M_PI * h * h), &sim.wall_frames()};
+  const auto [sigma, e_c] = reference_sigma(s);
+  RefContext c{s, p, {}, h, s.kernel.cutoff_over_h * h, sigma, &sim.wall_frames(), e_c};
   c.ctx.dim = 2;
   c.ctx.h = h;
   c.ctx.L0 = s.resolution.L0;
@@ -308,6 +319,30 @@ TEST_CASE(
   s.periodic_x = std::array<double, 2>{0.0, 0.0015};
   for (auto& b : s.blocks) b.cells[0] = 30, b.size.reset();
   check_scene(s, 10);
+}
+
+TEST_CASE("PairLoops: the smooth kernel cut-off (tube, every wall force) equals brute force",
+          "[pair_loops]") {
+  Scene s = scene_from("capillary_tube.json",
+                       {"eta_star=0.003", "substrate.speed=0.1", "substrate.settle=0",
+                        "substrate.ramp=0", "kernel.cutoff=\"smooth\""});
+  check_scene(s, 10);
+  // The summation density, brute force from the smooth shape at the start.
+  Simulation<2> sim(s);
+  const auto& p = sim.particles();
+  const auto [sigma, e_c] = reference_sigma(s);
+  const double h = s.resolution.h(), rc = s.kernel.cutoff_over_h * h, sc = rc * rc / (h * h);
+  double worst = 0;
+  for (std::size_t i = 0; i < p.size(); i += 7) {
+    double rho = 0;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const double q2 = (p.x[i] - p.x[j]).squaredNorm() / (h * h);
+      if (q2 < sc) rho += p.m[j] * sigma * (std::exp(-q2) - e_c * (1.0 + sc - q2));
+    }
+    worst = std::max(worst, std::abs(p.rho[i] - rho) / rho);
+  }
+  CAPTURE(worst);
+  CHECK(worst < 1e-12);  // round-off of ~250-term sums
 }
 
 TEST_CASE("PairLoops: the brute-force scenes turn on every force of the list", "[pair_loops]") {

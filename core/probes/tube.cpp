@@ -65,7 +65,11 @@ class TubeProbe final : public Probe<Dim> {
       th_t_.push_back(t);
       tl_.push_back(m.theta_left);
       tr_.push_back(m.theta_right);
-      loc_.push_back(0.5 * (m.local_left + m.local_right));  // NaN where a near-wall fit failed
+      // The near-wall angle of the walls whose fit succeeded (NaN where neither did):
+      // one failed side must not hide the other.
+      const bool okl = std::isfinite(m.local_left), okr = std::isfinite(m.local_right);
+      loc_.push_back(okl && okr ? 0.5 * (m.local_left + m.local_right)
+                                : (okl ? m.local_left : m.local_right));
       if (v_sub_ > 0) cav_.push_back(ca), vtv_.push_back(vt);
       // Liquid on a wall above the fitted contact line: a film (left when receding).
       film_.push_back(

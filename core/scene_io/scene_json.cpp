@@ -273,9 +273,11 @@ Scene parse_scene(const json& j) {
   if (j.contains("resolution"))
     s.resolution = parse_params<Resolution>(j["resolution"], "/resolution");
   if (j.contains("kernel")) {
-    s.kernel = parse_params<KernelSpec>(j["kernel"], "/kernel", {"type"});
+    s.kernel = parse_params<KernelSpec>(j["kernel"], "/kernel", {"type", "cutoff"});
     if (j["kernel"].contains("type"))
       s.kernel.type = enum_at(j["kernel"]["type"], "/kernel/type", kKernelTypeOption);
+    if (j["kernel"].contains("cutoff"))
+      s.kernel.cutoff = enum_at(j["kernel"]["cutoff"], "/kernel/cutoff", kKernelCutoffOption);
   }
   if (j.contains("numerics")) {
     s.numerics = parse_params<NumericsSpec>(j["numerics"], "/numerics", {"pair_precision"});

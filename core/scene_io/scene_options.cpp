@@ -10,9 +10,10 @@ namespace dca::core {
 
 const std::vector<OptionInfo>& scene_options() {
   static const std::vector<OptionInfo> options{
-      describe(kKernelTypeOption),        describe(kPrecisionOption),   describe(kDensityOption),
-      describe(kWallPressureOption),      describe(kViscousWallOption), describe(kPairLawOption),
-      describe(kInterfacialWeightOption), describe(kPhaseOption),       describe(kDirectionOption),
+      describe(kKernelTypeOption), describe(kKernelCutoffOption),      describe(kPrecisionOption),
+      describe(kDensityOption),    describe(kWallPressureOption),      describe(kViscousWallOption),
+      describe(kPairLawOption),    describe(kInterfacialWeightOption), describe(kPhaseOption),
+      describe(kDirectionOption),
   };
   return options;
 }

@@ -75,6 +75,9 @@ json scene_to_json(const Scene& s) {
   j["resolution"] = params_to_json(s.resolution);
   j["kernel"] = params_to_json(s.kernel);
   j["kernel"]["type"] = kKernelTypeOption.name_of(s.kernel.type);
+  // Written only when smooth, so scenes with the paper's cut-off keep their run identity.
+  if (s.kernel.cutoff != KernelCutoff::truncated)
+    j["kernel"]["cutoff"] = kKernelCutoffOption.name_of(s.kernel.cutoff);
   j["numerics"] = params_to_json(s.numerics);
   j["numerics"]["pair_precision"] = kPrecisionOption.name_of(s.numerics.pair_precision);
   j["density"] = kDensityOption.name_of(s.density);
