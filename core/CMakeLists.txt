@@ -19,6 +19,7 @@ add_dependencies(dca_version dca_version_file)
 target_link_libraries(dca_version PUBLIC dca_core_headers)
 
 add_library(dca_core
+  contact_lines.cpp
   forces/pair_force.cpp
   probes/circle_fit.cpp
   probes/droplet.cpp

@@ -185,6 +185,24 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   times_.forces += seconds_since(t0);
 }
 
+// Each contact line's friction, shared equally by its region's particles: the
+// total per unit depth is the law's force at the line's measured speed.
+template <int Dim>
+void Simulation<Dim>::apply_contact_line_friction() {
+  const auto& spec = scene_.forces.contact_line_friction;
+  if (!spec) return;
+  const double L0 = scene_.resolution.L0;
+  const ContactLineRule rule{spec->density_threshold * scene_.material.rho0,
+                             spec->wall_distance_over_L0 * L0, spec->speed_window, L0};
+  contact_lines_.update(p_, cells_, wall_frames_, rule, t_positions_);
+  if (spec->zeta == 0) return;
+  for (const auto& l : contact_lines_.lines()) {
+    if (!l.has_speed) continue;
+    const double f = spec->force(l.v) / static_cast<double>(l.members.size());
+    for (const auto i : l.members) p_.a[i] += (f / p_.m[i]) * l.tangent;
+  }
+}
+
 template <int Dim>
 void Simulation<Dim>::refresh() {
   const bool density = scene_.density == DensityMethod::summation;
@@ -192,6 +210,7 @@ void Simulation<Dim>::refresh() {
     pair_loops(packed_f_, density);
   else
     pair_loops(packed_d_, density);
+  apply_contact_line_friction();
   // The time-step limits need the speeds and accelerations of this state, also
   // before the first step (the fixed-dt check) and after edits by a caller.
   update_maxima();
@@ -302,6 +321,7 @@ bool Simulation<Dim>::step() {
   }
   if (cells_.periodic())
     for (long i = 0; i < n; ++i) p_.x[i][0] = cells_.wrap_x(p_.x[i][0]);
+  t_positions_ = t_ + dt_;
   // Positions must be finite and inside before the grid is built on them.
   const bool inside = check_state(fail_reason_, fail_detail_);
   times_.integration += seconds_since(t0);

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "core/cell_list.hpp"
+#include "core/contact_lines.hpp"
 #include "core/forces/force_models.hpp"
 #include "core/forces/tait_eos.hpp"
 #include "core/kernels.hpp"
@@ -81,6 +82,8 @@ class Simulation {
   // The slip channel's walls (surfaces and speeds), if it has one below and above.
   std::optional<SlipWalls> slip_walls() const;
   TubeMeasurement measure_tube();
+  // The contact lines the contact-line friction acts on (empty without it).
+  const ContactLineTracker<Dim>& contact_lines() const { return contact_lines_; }
   // When the run ends: /time/t_max, or earlier where a substrate's travel ends.
   double t_end() const;
   void write_vtk(const std::string& path) const;
@@ -105,6 +108,7 @@ class Simulation {
   void measure_extremes();
   std::string state_text() const;
   void update_maxima();
+  void apply_contact_line_friction();
 
   Scene scene_;
   Particles<Dim> p_;
@@ -136,6 +140,8 @@ class Simulation {
     V hi_now() const { return hi + offset; }
   };
   WallFrames<Dim> wall_frames_;  // by id, where a wall model needs them (else empty)
+  ContactLineTracker<Dim> contact_lines_;
+  double t_positions_ = 0;  // the time of the positions the forces are evaluated at
   std::vector<SolidRegion> solids_;
   std::vector<std::string> warnings_;
   // Extremes over the steps so far (stability guards and the run's diagnostics).

@@ -92,6 +92,7 @@ void Simulation<Dim>::build_particles() {
   bool frames = false;
   for_each_form(forces_,
                 [&](const auto& f) { frames |= needs_wall_frame<std::decay_t<decltype(f)>>(); });
+  frames |= scene_.forces.contact_line_friction.has_value();  // the region's wall distance
   if (frames) wall_frames_ = dca::core::wall_frames<Dim>(blocks, L0, search_radius_, p_);
 }
 

@@ -69,3 +69,22 @@ TEST_CASE("Determinism: a sessile drop's samples are bit-identical for 1 and 2 t
   CHECK(same_bits(a, fingerprint("sessile_droplet_quick.json", sets, 1)));
   CHECK(same_bits(a, fingerprint("sessile_droplet_quick.json", sets, 2)));
 }
+
+TEST_CASE("Determinism: contact-line friction is bit-identical for 1 and 2 threads",
+          "[determinism][contact_line]") {
+  // Moving from the first step, so that the lines have a speed and the friction
+  // acts within the 300 steps (speed_window cut to 0.2 ms).
+  const std::vector<std::string> sets = {"time.max_steps=300",
+                                         "substrate.settle=0",
+                                         "substrate.ramp=0",
+                                         "speed=0.13",
+                                         "forces.contact_line_friction.zeta=1.2",
+                                         "forces.contact_line_friction.speed_window=2e-4"};
+  const auto a = fingerprint("capillary_tube_friction.json", sets, 1);
+  CHECK(same_bits(a, fingerprint("capillary_tube_friction.json", sets, 1)));
+  CHECK(same_bits(a, fingerprint("capillary_tube_friction.json", sets, 2)));
+  auto off = sets;
+  off.back() = "forces.contact_line_friction.zeta=0";  // and it did act
+  off.push_back("forces.contact_line_friction.speed_window=2e-4");
+  CHECK_FALSE(same_bits(a, fingerprint("capillary_tube_friction.json", off, 1)));
+}

@@ -158,6 +158,14 @@ struct Reference<Gravity> {  // Eq. 20
 };
 
 template <>
+struct Reference<ContactLineFriction> {  // not a pair force: applied after the loop
+  std::optional<ContactLineFriction> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext&, const RefPair&, Vec<2>&) {}
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
 struct Reference<InterfacialViscosity> {  // Eqs. 16-19
   std::optional<InterfacialViscosity::Prepared> m;
   bool scope = false;
@@ -352,6 +360,7 @@ TEST_CASE("PairLoops: the brute-force scenes turn on every force of the list", "
                  {"forces.interfacial_viscosity.weight=hard", "forces.pressure.wall=mirror"})};
   std::set<std::string> on, all;
   ForceModels::for_each([&]<class E>() {
+    if constexpr (requires { E::Model::kAfterPairLoop; }) return;  // nothing in the pair loop
     all.insert(std::string(E::Model::kKey));
     for (const auto& s : scenes)
       if (s.forces.*E::field) on.insert(std::string(E::Model::kKey));

@@ -499,6 +499,7 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"quick_sweep", 4},
                                                               {"resolution_slip", 12},
                                                               {"tube_slip", 32},
+                                                              {"tube_friction", 12},
                                                               {"resolution_tube", 4},
                                                               {"resolution_sessile", 3}};
   std::size_t files = 0;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/forces/artificial_viscosity.hpp"
+#include "core/forces/contact_line_friction.hpp"
 #include "core/forces/force_model.hpp"
 #include "core/forces/gravity.hpp"
 #include "core/forces/interfacial_viscosity.hpp"
@@ -38,6 +39,7 @@ struct Forces {
   std::optional<WallRepulsion> wall_repulsion;
   std::optional<Gravity> gravity;
   std::optional<InterfacialViscosity> interfacial_viscosity;
+  std::optional<ContactLineFriction> contact_line_friction;  // after the pair loop
 };
 
 template <class M, std::optional<M> Forces::*Field>
@@ -76,7 +78,8 @@ using ForceModels = ModelList<ForceEntry<Pressure, &Forces::pressure>,
                               ForceEntry<PairForce, &Forces::pair_force>,
                               ForceEntry<WallRepulsion, &Forces::wall_repulsion>,
                               ForceEntry<Gravity, &Forces::gravity>,
-                              ForceEntry<InterfacialViscosity, &Forces::interfacial_viscosity>>;
+                              ForceEntry<InterfacialViscosity, &Forces::interfacial_viscosity>,
+                              ForceEntry<ContactLineFriction, &Forces::contact_line_friction>>;
 
 // The prepared runtime state of every model, in list order.
 using PreparedForces = ForceModels::Prepared;

@@ -53,6 +53,19 @@ class TubeProbe final : public Probe<Dim> {
       vl = slope([](const Contact& c) { return c.yl; });
       vr = slope([](const Contact& c) { return c.yr; });
     }
+    // The contact lines the contact-line friction follows: how many, and their
+    // mean upward speed relative to the walls (NaN without the friction or history).
+    double cl_up = kNan;
+    int cl_n = 0;
+    {
+      double sum = 0;
+      int with_speed = 0;
+      for (const auto& l : sim.contact_lines().lines()) {
+        ++cl_n;
+        if (l.has_speed) sum += l.v * l.tangent[1], ++with_speed;
+      }
+      if (with_speed > 0) cl_up = sum / with_speed;
+    }
     const double vt = 0.5 * (vl + vr), travelled = v_sub_ * std::max(0.0, t - settle_);
     const double ca = eta_ * std::abs(vt) / spec_.gamma;
     bool stable = m.ok && t >= settle_;
@@ -71,6 +84,7 @@ class TubeProbe final : public Probe<Dim> {
       loc_.push_back(okl && okr ? 0.5 * (m.local_left + m.local_right)
                                 : (okl ? m.local_left : m.local_right));
       if (v_sub_ > 0) cav_.push_back(ca), vtv_.push_back(vt);
+      clv_.push_back(cl_up);  // NaN where no line has a speed yet
       // Liquid on a wall above the fitted contact line: a film (left when receding).
       film_.push_back(
           std::max(m.y_first_left - m.y_contact_left, m.y_first_right - m.y_contact_right));
@@ -95,6 +109,8 @@ class TubeProbe final : public Probe<Dim> {
                 {"v_t_right", vr},
                 {"v_t", vt},
                 {"ca", ca},
+                {"cl_lines", static_cast<double>(cl_n)},
+                {"cl_v", cl_up},
                 {"travel", travelled},
                 {"stable", stable ? 1.0 : 0.0}};
   }
@@ -135,7 +151,7 @@ class TubeProbe final : public Probe<Dim> {
     auto tail = [k0](std::vector<double>& v) {
       if (k0 > 0 && k0 < v.size()) v.erase(v.begin(), v.begin() + static_cast<long>(k0));
     };
-    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_, &loc_}) tail(*v);
+    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_, &loc_, &clv_}) tail(*v);
     std::vector<double> loc;
     for (const double v : loc_)
       if (std::isfinite(v)) loc.push_back(v);
@@ -153,6 +169,11 @@ class TubeProbe final : public Probe<Dim> {
     res.summary["ca"] = cav_.empty() ? 0.0 : mean_error_autocorrelated(cav_).mean;
     res.summary["v_t"] = vtv_.empty() ? 0.0 : mean_error_autocorrelated(vtv_).mean;
     res.summary["substrate_speed"] = v_sub_;
+    // The friction's own contact-line speed (only with contact_line_friction).
+    std::vector<double> clv;
+    for (const double v : clv_)
+      if (std::isfinite(v)) clv.push_back(v);
+    if (!clv.empty()) res.summary["cl_v"] = mean_error_autocorrelated(clv).mean;
     res.summary["film_height"] = film_.empty() ? kNan : mean_error_autocorrelated(film_).mean;
   }
 
@@ -177,7 +198,7 @@ class TubeProbe final : public Probe<Dim> {
   double eta_, v_sub_, settle_;
   std::deque<Contact> contacts_;  // within speed_window of the last sample
   // The stable samples (th_t_: their times), which the summary averages.
-  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_, loc_;
+  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_, loc_, clv_;
   std::size_t steady_from_ = 0;  // with stop_window: the summary averages from here
 };
 

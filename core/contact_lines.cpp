@@ -1,0 +1,118 @@
+#include "core/contact_lines.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace dca::core {
+namespace {
+
+// A region's particle: where it is, the wall it is near.
+template <int Dim>
+struct NearWall {
+  std::uint32_t i;
+  Vec<Dim> normal, v_wall;
+};
+
+int find(std::vector<int>& parent, int k) {
+  while (parent[k] != k) k = parent[k] = parent[parent[k]];
+  return k;
+}
+
+template <int Dim>
+Vec<Dim> turn(const Vec<Dim>& n) {
+  Vec<Dim> t = Vec<Dim>::Zero();
+  t[0] = -n[1], t[1] = n[0];
+  return t;
+}
+
+}  // namespace
+
+template <int Dim>
+void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim>& cells,
+                                     const WallFrames<Dim>& frames, const ContactLineRule& rule,
+                                     double t) {
+  using W = NearWall<Dim>;
+  std::vector<W> near;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != Phase::liquid || !(p.rho[i] < rule.rho_max)) continue;
+    double best = std::numeric_limits<double>::infinity();
+    W w{i, V::Zero(), V::Zero()};
+    cells.for_each_neighbour(p, i, [&](std::uint32_t j, double) {
+      if (p.phase[j] != Phase::solid) return;
+      const V& n = frames.normal[p.id[j]];
+      if (n.squaredNorm() == 0) return;
+      const double d = (p.x[i] - p.x[j]).dot(n) - frames.depth[p.id[j]];
+      // Ties (a lattice of solids at one depth) keep the first in the cell list's
+      // fixed order: deterministic.
+      if (d < best) best = d, w.normal = n, w.v_wall = p.v[j];
+    });
+    if (best < rule.distance) near.push_back(w);
+  }
+  // Regions closer than 3 L0 are one line (union-find; n is the interface's few).
+  std::vector<int> parent(near.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const double link2 = 9.0 * rule.L0 * rule.L0;
+  for (std::size_t a = 0; a < near.size(); ++a)
+    for (std::size_t b = a + 1; b < near.size(); ++b)
+      if ((p.x[near[a].i] - p.x[near[b].i]).squaredNorm() < link2 &&
+          near[a].normal.dot(near[b].normal) > 0.5)
+        parent[find(parent, static_cast<int>(b))] = find(parent, static_cast<int>(a));
+  std::vector<Line> found;
+  std::vector<int> line_of(near.size(), -1);
+  for (std::size_t a = 0; a < near.size(); ++a) {
+    const int r = find(parent, static_cast<int>(a));
+    if (line_of[r] < 0) line_of[r] = static_cast<int>(found.size()), found.emplace_back();
+    Line& l = found[line_of[r]];
+    l.members.push_back(near[a].i);
+    l.centroid += p.x[near[a].i];
+    l.normal += near[a].normal;
+    l.tangent += near[a].v_wall;  // summed wall velocity, turned into v_wall below
+  }
+  for (auto& l : found) {
+    const double n = static_cast<double>(l.members.size());
+    l.centroid /= n;
+    l.normal.normalize();
+    const V v_wall = l.tangent / n;
+    l.tangent = turn<Dim>(l.normal);
+    l.v_wall = v_wall.dot(l.tangent);
+  }
+  // Each new line continues the nearest old one on the same wall (within 10 L0).
+  const double match2 = 100.0 * rule.L0 * rule.L0;
+  std::vector<bool> taken(lines_.size(), false);
+  for (auto& l : found) {
+    int best = -1;
+    double best_d2 = match2;
+    for (std::size_t k = 0; k < lines_.size(); ++k) {
+      const double d2 = (lines_[k].centroid - l.centroid).squaredNorm();
+      if (!taken[k] && d2 < best_d2 && lines_[k].normal.dot(l.normal) > 0.5) best = k, best_d2 = d2;
+    }
+    if (best >= 0) {
+      taken[best] = true;
+      l.history = std::move(lines_[best].history);
+    }
+    if (!l.history.empty() && l.history.back().first >= t) l.history.pop_back();  // a re-evaluation
+    l.history.emplace_back(t, l.centroid);
+    while (l.history.front().first < t - rule.window) l.history.pop_front();
+    // Least-squares slope of the position along the tangent; needs a quarter window.
+    const std::size_t m = l.history.size();
+    if (m >= 3 && l.history.back().first - l.history.front().first >= 0.25 * rule.window) {
+      double st = 0, ss = 0;
+      for (const auto& [ti, xi] : l.history) st += ti, ss += xi.dot(l.tangent);
+      st /= static_cast<double>(m), ss /= static_cast<double>(m);
+      double num = 0, den = 0;
+      for (const auto& [ti, xi] : l.history) {
+        num += (ti - st) * (xi.dot(l.tangent) - ss);
+        den += (ti - st) * (ti - st);
+      }
+      l.v = num / den - l.v_wall;
+      l.has_speed = true;
+    }
+  }
+  lines_ = std::move(found);
+}
+
+template class ContactLineTracker<2>;
+
+}  // namespace dca::core
