@@ -46,6 +46,11 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   if (const auto [first, second] = exclusive_clash(scene.forces); !first.empty())
     throw SceneError("/forces",
                      "one bulk viscosity: " + std::string(first) + " or " + std::string(second));
+  // A line's centroid is an average of positions: it has no meaning across a period.
+  if (scene.forces.contact_line_friction && scene.periodic_x)
+    throw SceneError("/forces/contact_line_friction",
+                     "not with geometry.periodic_x (contact lines are followed by their "
+                     "centroids, which a periodic x would split)");
   setup_.h = h_;
   setup_.support = kernel_.support();
   setup_.sigma = kernel_.sigma();

@@ -5,6 +5,7 @@
 // and bad parameters name their field.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -103,4 +104,8 @@ TEST_CASE("ContactLineFriction: bad parameters name the field and the range",
                     Catch::Contains("/forces/contact_line_friction/speed_window"));
   CHECK_THROWS_WITH(tube({"forces.contact_line_friction.sliding=1"}),
                     Catch::Contains("/forces/contact_line_friction"));
+  Scene s = tube();
+  s.periodic_x = std::array<double, 2>{-1e-3, 3e-3};
+  CHECK_THROWS_WITH(Simulation<2>(s), Catch::Contains("/forces/contact_line_friction") &&
+                                          Catch::Contains("periodic_x"));
 }
