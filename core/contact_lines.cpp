@@ -60,23 +60,27 @@ void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim
           near[a].normal.dot(near[b].normal) > 0.5)
         parent[find(parent, static_cast<int>(b))] = find(parent, static_cast<int>(a));
   std::vector<Line> found;
+  std::vector<V> wall_velocity;  // each line's summed wall velocity
   std::vector<int> line_of(near.size(), -1);
   for (std::size_t a = 0; a < near.size(); ++a) {
     const int r = find(parent, static_cast<int>(a));
-    if (line_of[r] < 0) line_of[r] = static_cast<int>(found.size()), found.emplace_back();
+    if (line_of[r] < 0) {
+      line_of[r] = static_cast<int>(found.size());
+      found.emplace_back(), wall_velocity.push_back(V::Zero());
+    }
     Line& l = found[line_of[r]];
     l.members.push_back(near[a].i);
     l.centroid += p.x[near[a].i];
     l.normal += near[a].normal;
-    l.tangent += near[a].v_wall;  // summed wall velocity, turned into v_wall below
+    wall_velocity[line_of[r]] += near[a].v_wall;
   }
-  for (auto& l : found) {
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    Line& l = found[k];
     const double n = static_cast<double>(l.members.size());
     l.centroid /= n;
     l.normal.normalize();
-    const V v_wall = l.tangent / n;
     l.tangent = turn<Dim>(l.normal);
-    l.v_wall = v_wall.dot(l.tangent);
+    l.v_wall = (wall_velocity[k] / n).dot(l.tangent);
   }
   // Each new line continues the nearest old one on the same wall (within 10 L0).
   const double match2 = 100.0 * rule.L0 * rule.L0;

@@ -22,25 +22,30 @@ namespace dca::core {
 // continuum (the surface term vanishes with W(r_c)). In 2D at 3h the shape
 // changes by at most 6.2e-3 of W(0).
 template <int Dim>
-struct GaussianKernel {
-  double h;
-  double cutoff_over_h = 3.0;
-  bool smooth = false;
-
-  double support() const { return cutoff_over_h * h; }
-  // E and E (1 + s_c) of the smooth shape; zero when truncated.
-  double shift1() const { return smooth ? std::exp(-cutoff_over_h * cutoff_over_h) : 0.0; }
-  double shift0() const { return shift1() * (1.0 + cutoff_over_h * cutoff_over_h); }
-  double sigma() const {
-    double s;
+class GaussianKernel {
+ public:
+  GaussianKernel() = default;
+  GaussianKernel(double h, double cutoff_over_h = 3.0, bool smooth = false)
+      : h_(h), qc_(cutoff_over_h), smooth_(smooth) {
+    // The constants every evaluation needs, once (w() runs per pair in the
+    // kernel sums and the continuity density).
+    shift1_ = smooth ? std::exp(-qc_ * qc_) : 0.0;
+    shift0_ = shift1_ * (1.0 + qc_ * qc_);
+    double s = 0;
     if constexpr (Dim == 1) s = 1.0 / (h * std::sqrt(std::numbers::pi));
     if constexpr (Dim == 2) s = 1.0 / (std::numbers::pi * h * h);
     if constexpr (Dim == 3) s = 1.0 / (std::pow(std::numbers::pi, 1.5) * h * h * h);
-    return smooth ? s / smooth_norm() : s;
+    sigma_ = smooth ? s / smooth_norm() : s;
   }
+
+  double support() const { return qc_ * h_; }
+  // E and E (1 + s_c) of the smooth shape; zero when truncated.
+  double shift1() const { return shift1_; }
+  double shift0() const { return shift0_; }
+  double sigma() const { return sigma_; }
   // The smooth shape's integral as a fraction of the untruncated Gaussian's.
   double smooth_norm() const {
-    const double qc = cutoff_over_h, sc = qc * qc, e = std::exp(-sc);
+    const double qc = qc_, sc = qc * qc, e = std::exp(-sc);
     const double k = 2.0 / std::sqrt(std::numbers::pi);
     if constexpr (Dim == 1) return std::erf(qc) - k * e * (qc + 2.0 * qc * sc / 3.0);
     if constexpr (Dim == 2) return 1.0 - e * (1.0 + sc + 0.5 * sc * sc);
@@ -49,13 +54,18 @@ struct GaussianKernel {
   }
   // W at squared distance r2 (caller guarantees r2 < support^2).
   double w(double r2) const {
-    const double s = r2 / (h * h);
-    return sigma() * (fast_exp(-s) + (shift1() * s - shift0()));
+    const double s = r2 / (h_ * h_);
+    return sigma_ * (fast_exp(-s) + (shift1_ * s - shift0_));
   }
   // (dW/dr)/r, so that grad_i W_ij = dwdr_over_r * (x_i - x_j).
   double dwdr_over_r(double r2) const {
-    return -2.0 / (h * h) * sigma() * (fast_exp(-r2 / (h * h)) - shift1());
+    return -2.0 / (h_ * h_) * sigma_ * (fast_exp(-r2 / (h_ * h_)) - shift1_);
   }
+
+ private:
+  double h_ = 0, qc_ = 3.0;
+  bool smooth_ = false;
+  double sigma_ = 0, shift0_ = 0, shift1_ = 0;
 };
 
 // Cubic spline W_e of Eq. 15, support 2 h_k:

@@ -17,7 +17,7 @@
 // wall_distance_over_L0 of a wall surface whose summation density is below
 // density_threshold rho0 (its kernel reaches past the free surface); its
 // centroid's position along the wall, least-squares over speed_window, gives
-// v_cl (core/forces/contact_line_friction.cpp).
+// v_cl (core/contact_lines.cpp; core/simulation.cpp applies the force).
 #pragma once
 
 #include <array>
