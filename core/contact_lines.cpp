@@ -13,6 +13,7 @@ template <int Dim>
 struct NearWall {
   std::uint32_t i;
   Vec<Dim> normal, v_wall;
+  int dense = 0;  // liquid neighbours within 2 L0 at or above the region's density
 };
 
 int find(std::vector<int>& parent, int k) {
@@ -27,6 +28,23 @@ Vec<Dim> turn(const Vec<Dim>& n) {
   return t;
 }
 
+// The members within `extent` along the wall of the region's foot: the member
+// with the most dense liquid around it (first in index order on a tie), where
+// the line meets the meniscus rather than a film's far end.
+template <int Dim>
+void trim_to_foot(const Particles<Dim>& p, const std::vector<NearWall<Dim>>& near, double extent,
+                  std::vector<std::size_t>& g) {
+  Vec<Dim> n = Vec<Dim>::Zero();
+  std::size_t foot = g.front();
+  for (const std::size_t a : g) {
+    n += near[a].normal;
+    if (near[a].dense > near[foot].dense) foot = a;
+  }
+  const Vec<Dim> t = turn<Dim>(n.normalized());
+  const double s0 = p.x[near[foot].i].dot(t);
+  std::erase_if(g, [&](std::size_t a) { return std::abs(p.x[near[a].i].dot(t) - s0) > extent; });
+}
+
 }  // namespace
 
 template <int Dim>
@@ -35,11 +53,13 @@ void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim
                                      double t) {
   using W = NearWall<Dim>;
   std::vector<W> near;
+  const double near2 = 4.0 * rule.L0 * rule.L0;
   for (std::uint32_t i = 0; i < p.size(); ++i) {
     if (p.phase[i] != Phase::liquid || !(p.rho[i] < rule.rho_max)) continue;
     double best = std::numeric_limits<double>::infinity();
     W w{i, V::Zero(), V::Zero()};
-    cells.for_each_neighbour(p, i, [&](std::uint32_t j, double) {
+    cells.for_each_neighbour(p, i, [&](std::uint32_t j, double r2) {
+      if (p.phase[j] == Phase::liquid && !(p.rho[j] < rule.rho_max) && r2 < near2) ++w.dense;
       if (p.phase[j] != Phase::solid) return;
       const V& n = frames.normal[p.id[j]];
       if (n.squaredNorm() == 0) return;
@@ -59,28 +79,29 @@ void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim
       if ((p.x[near[a].i] - p.x[near[b].i]).squaredNorm() < link2 &&
           near[a].normal.dot(near[b].normal) > 0.5)
         parent[find(parent, static_cast<int>(b))] = find(parent, static_cast<int>(a));
-  std::vector<Line> found;
-  std::vector<V> wall_velocity;  // each line's summed wall velocity
   std::vector<int> line_of(near.size(), -1);
+  std::vector<std::vector<std::size_t>> groups;  // indices into near, in index order
   for (std::size_t a = 0; a < near.size(); ++a) {
     const int r = find(parent, static_cast<int>(a));
-    if (line_of[r] < 0) {
-      line_of[r] = static_cast<int>(found.size());
-      found.emplace_back(), wall_velocity.push_back(V::Zero());
-    }
-    Line& l = found[line_of[r]];
-    l.members.push_back(near[a].i);
-    l.centroid += p.x[near[a].i];
-    l.normal += near[a].normal;
-    wall_velocity[line_of[r]] += near[a].v_wall;
+    if (line_of[r] < 0) line_of[r] = static_cast<int>(groups.size()), groups.emplace_back();
+    groups[line_of[r]].push_back(a);
   }
-  for (std::size_t k = 0; k < found.size(); ++k) {
-    Line& l = found[k];
+  std::vector<Line> found;
+  for (auto& g : groups) {
+    if (rule.extent > 0) trim_to_foot(p, near, rule.extent, g);
+    Line& l = found.emplace_back();
+    V wall_velocity = V::Zero();  // summed over the members
+    for (const std::size_t a : g) {
+      l.members.push_back(near[a].i);
+      l.centroid += p.x[near[a].i];
+      l.normal += near[a].normal;
+      wall_velocity += near[a].v_wall;
+    }
     const double n = static_cast<double>(l.members.size());
     l.centroid /= n;
     l.normal.normalize();
     l.tangent = turn<Dim>(l.normal);
-    l.v_wall = (wall_velocity[k] / n).dot(l.tangent);
+    l.v_wall = (wall_velocity / n).dot(l.tangent);
   }
   // Each new line continues the nearest old one on the same wall (within 10 L0).
   const double match2 = 100.0 * rule.L0 * rule.L0;

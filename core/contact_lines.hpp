@@ -23,6 +23,10 @@ struct ContactLineRule {
   double distance = 0;  // how close to a wall surface (m)
   double window = 0;    // speed: least squares over this long (s)
   double L0 = 0;
+  // Keep only the members within this distance along the wall of the one with
+  // the most dense liquid around it (the line's foot at the meniscus), so that
+  // a film left on the wall is not part of the line; 0 keeps the whole region.
+  double extent = 0;
 };
 
 template <int Dim>

@@ -190,20 +190,24 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   times_.forces += seconds_since(t0);
 }
 
-// Each contact line's friction, shared equally by its region's particles: the
-// total per unit depth is the law's force at the line's measured speed.
+// Each contact line's friction and pinning, shared equally by its region's
+// particles: the total per unit depth is the laws' force at the line's
+// measured speed.
 template <int Dim>
 void Simulation<Dim>::apply_contact_line_friction() {
   const auto& spec = scene_.forces.contact_line_friction;
   if (!spec) return;
   const double L0 = scene_.resolution.L0;
   const ContactLineRule rule{spec->density_threshold * scene_.material.rho0,
-                             spec->wall_distance_over_L0 * L0, spec->speed_window, L0};
+                             spec->wall_distance_over_L0 * L0, spec->speed_window, L0,
+                             spec->foot_extent_over_L0 * L0};
   contact_lines_.update(p_, cells_, wall_frames_, rule, t_positions_);
-  if (spec->zeta == 0) return;
+  const auto& pin = scene_.forces.contact_line_pinning;
+  if (spec->zeta == 0 && !pin) return;
   for (const auto& l : contact_lines_.lines()) {
     if (!l.has_speed) continue;
-    const double f = spec->force(l.v) / static_cast<double>(l.members.size());
+    const double F = spec->force(l.v) + (pin ? pin->force(l.v) : 0.0);
+    const double f = F / static_cast<double>(l.members.size());
     for (const auto i : l.members) p_.a[i] += (f / p_.m[i]) * l.tangent;
   }
 }
@@ -215,7 +219,11 @@ void Simulation<Dim>::refresh() {
     pair_loops(packed_f_, density);
   else
     pair_loops(packed_d_, density);
-  apply_contact_line_friction();
+  if (scene_.forces.contact_line_friction) {
+    const auto t0 = Clock::now();
+    apply_contact_line_friction();
+    times_.contact_lines += seconds_since(t0);
+  }
   // The time-step limits need the speeds and accelerations of this state, also
   // before the first step (the fixed-dt check) and after edits by a caller.
   update_maxima();

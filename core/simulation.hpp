@@ -32,7 +32,10 @@ struct TimeStepLimits {
 // Wall seconds spent in each phase of the steps so far (refresh() included).
 struct PhaseTimes {
   double neighbours = 0, density = 0, forces = 0, integration = 0, probes = 0;
-  double total() const { return neighbours + density + forces + integration + probes; }
+  double contact_lines = 0;  // finding and following them, and their forces (after the pair loop)
+  double total() const {
+    return neighbours + density + forces + integration + probes + contact_lines;
+  }
 };
 
 template <int Dim>

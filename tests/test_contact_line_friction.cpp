@@ -109,3 +109,72 @@ TEST_CASE("ContactLineFriction: bad parameters name the field and the range",
   CHECK_THROWS_WITH(Simulation<2>(s), Catch::Contains("/forces/contact_line_friction") &&
                                           Catch::Contains("periodic_x"));
 }
+
+TEST_CASE("ContactLinePinning: a threshold force from the hysteresis window", "[contact_line]") {
+  const ContactLinePinning pin{60.0, 70.0, 0.259, 1e-3};
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const double f = 0.259 * (std::cos(60 * kDeg) - std::cos(70 * kDeg)) / 2;
+  CHECK(pin.f_pin() == Approx(f).epsilon(1e-14));
+  // A moving line feels the threshold whatever its speed and direction ...
+  CHECK(pin.force(0.05) == Approx(-f).epsilon(1e-14));
+  CHECK(pin.force(-2e-3) == Approx(f).epsilon(1e-14));
+  // ... and below v_pin a force linear in the speed, none at rest.
+  CHECK(pin.force(2.5e-4) == Approx(-0.25 * f).epsilon(1e-14));
+  CHECK(pin.force(0.0) == 0.0);
+  // An equilibrium angle at the window's cosine midpoint advances at theta_a.
+  const double cos_s = (std::cos(60 * kDeg) + std::cos(70 * kDeg)) / 2;
+  CHECK(std::acos(cos_s - pin.f_pin() / 0.259) / kDeg == Approx(70.0).epsilon(1e-12));
+  CHECK(std::acos(cos_s + pin.f_pin() / 0.259) / kDeg == Approx(60.0).epsilon(1e-12));
+}
+
+TEST_CASE("ContactLinePinning: bad windows name the field", "[contact_line][errors]") {
+  const std::string on = "forces.contact_line_pinning={\"theta_r\":65,\"theta_a\":75}";
+  CHECK_NOTHROW(tube({on}));
+  CHECK_THROWS_WITH(
+      tube({on, "forces.contact_line_pinning.theta_r=80"}),
+      Catch::Contains("/forces/contact_line_pinning/theta_r") && Catch::Contains("theta_a"));
+  CHECK_THROWS_WITH(
+      tube({on, "forces.contact_line_pinning.theta_a=180"}),
+      Catch::Contains("/forces/contact_line_pinning/theta_a") && Catch::Contains("(0, 180)"));
+  CHECK_THROWS_WITH(tube({on, "forces.contact_line_pinning.theta_r=0"}),
+                    Catch::Contains("/forces/contact_line_pinning/theta_r"));
+  CHECK_THROWS_WITH(tube({on, "forces.contact_line_pinning.gamma=-1"}),
+                    Catch::Contains("/forces/contact_line_pinning/gamma"));
+  // Without the friction there are no lines to pin.
+  auto j = read_json_file(std::string(DCA_SOURCE_DIR) + "/scenes/capillary_tube_friction.json");
+  j["forces"].erase("contact_line_friction");
+  j["forces"]["contact_line_pinning"] = {{"theta_r", 65}, {"theta_a", 75}};
+  CHECK_THROWS_WITH(parse_scene(j), Catch::Contains("/forces/contact_line_pinning") &&
+                                        Catch::Contains("contact_line_friction"));
+}
+
+TEST_CASE("ContactLines: trimmed to its foot, a line keeps the members near the meniscus",
+          "[contact_line]") {
+  const Scene s = tube();
+  Simulation<2> sim(s);
+  const double L0 = s.resolution.L0;
+  ContactLineRule rule{0.85 * s.material.rho0, 1.5 * L0, 1e-3, L0};
+  CellList<2> cells;
+  cells.build(sim.particles(), 9 * L0, 2);
+  auto lines_with = [&](double extent) {
+    rule.extent = extent;
+    ContactLineTracker<2> t;
+    t.update(sim.particles(), cells, sim.wall_frames(), rule, 0.0);
+    return t.lines();
+  };
+  const auto whole = lines_with(0), wide = lines_with(50 * L0), narrow = lines_with(0.5 * L0);
+  REQUIRE(whole.size() == 2);
+  REQUIRE(wide.size() == 2);
+  REQUIRE(narrow.size() == 2);
+  for (int k = 0; k < 2; ++k) {
+    CHECK(wide[k].members == whole[k].members);  // a wide extent keeps every member
+    CHECK(!narrow[k].members.empty());
+    CHECK(narrow[k].members.size() < whole[k].members.size());
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto i : narrow[k].members) {
+      const double sx = sim.particles().x[i].dot(narrow[k].tangent);
+      lo = std::min(lo, sx), hi = std::max(hi, sx);
+    }
+    CHECK(hi - lo <= 1.0 * L0 + 1e-12);  // within 0.5 L0 either side of the foot
+  }
+}

@@ -166,6 +166,14 @@ struct Reference<ContactLineFriction> {  // not a pair force: applied after the 
 };
 
 template <>
+struct Reference<ContactLinePinning> {  // not a pair force: applied after the loop
+  std::optional<ContactLinePinning> m;
+  void begin(const RefContext&, std::size_t, Vec<2>&) {}
+  void pair(const RefContext&, const RefPair&, Vec<2>&) {}
+  void finish(const RefContext&, std::size_t, Vec<2>&) {}
+};
+
+template <>
 struct Reference<InterfacialViscosity> {  // Eqs. 16-19
   std::optional<InterfacialViscosity::Prepared> m;
   bool scope = false;

@@ -35,9 +35,9 @@ struct ContactLineFriction {
   // the loop it is one form that adds nothing, so the loop is compiled once for it.
   static constexpr bool kAlwaysOn = true;
   static constexpr bool kAfterPairLoop = true;  // core/simulation.cpp applies it
-  double zeta, v_star, density_threshold, wall_distance_over_L0, speed_window;
+  double zeta, v_star, density_threshold, wall_distance_over_L0, speed_window, foot_extent_over_L0;
 
-  static constexpr std::array<ParamSpec<ContactLineFriction>, 5> kParams{{
+  static constexpr std::array<ParamSpec<ContactLineFriction>, 6> kParams{{
       {"zeta", "Pa s", 0.0, 0.0, 1e4, false, false,
        "contact-line friction coefficient: force per unit length zeta v_cl",
        &ContactLineFriction::zeta},
@@ -52,7 +52,16 @@ struct ContactLineFriction {
       {"speed_window", "s", 1e-3, 0.0, 1.0, true, false,
        "contact-line speed: least-squares slope of its position over this window",
        &ContactLineFriction::speed_window},
+      {"foot_extent_over_L0", "L0", 0.0, 0.0, 50.0, false, false,
+       "keep the region's members this close along the wall to its foot at the meniscus, "
+       "leaving a film out of the line (0 = the whole region)",
+       &ContactLineFriction::foot_extent_over_L0},
   }};
+
+  // Written only when set, so that scenes from before it keep their run identity.
+  bool written(std::string_view key) const {
+    return key != "foot_extent_over_L0" || foot_extent_over_L0 > 0;
+  }
 
   // Nothing in the pair loop.
   struct Prepared {

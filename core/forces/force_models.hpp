@@ -19,6 +19,7 @@
 
 #include "core/forces/artificial_viscosity.hpp"
 #include "core/forces/contact_line_friction.hpp"
+#include "core/forces/contact_line_pinning.hpp"
 #include "core/forces/force_model.hpp"
 #include "core/forces/gravity.hpp"
 #include "core/forces/interfacial_viscosity.hpp"
@@ -40,6 +41,7 @@ struct Forces {
   std::optional<Gravity> gravity;
   std::optional<InterfacialViscosity> interfacial_viscosity;
   std::optional<ContactLineFriction> contact_line_friction;  // after the pair loop
+  std::optional<ContactLinePinning> contact_line_pinning;    // after the pair loop
 };
 
 template <class M, std::optional<M> Forces::*Field>
@@ -79,7 +81,8 @@ using ForceModels = ModelList<ForceEntry<Pressure, &Forces::pressure>,
                               ForceEntry<WallRepulsion, &Forces::wall_repulsion>,
                               ForceEntry<Gravity, &Forces::gravity>,
                               ForceEntry<InterfacialViscosity, &Forces::interfacial_viscosity>,
-                              ForceEntry<ContactLineFriction, &Forces::contact_line_friction>>;
+                              ForceEntry<ContactLineFriction, &Forces::contact_line_friction>,
+                              ForceEntry<ContactLinePinning, &Forces::contact_line_pinning>>;
 
 // The prepared runtime state of every model, in list order.
 using PreparedForces = ForceModels::Prepared;

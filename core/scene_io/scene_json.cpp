@@ -106,6 +106,7 @@ void parse_forces(const json& f, Forces& forces) {
     field.reset();
     if (!f.contains(key)) return;
     field = parse_model<M>(f[key], path);
+    if constexpr (requires { field->check(path); }) field->check(path);
     if constexpr (requires { M::kExclusive; }) {
       for (const auto& [group, other] : groups)
         if (group == M::kExclusive)
@@ -114,6 +115,11 @@ void parse_forces(const json& f, Forces& forces) {
       groups.emplace_back(M::kExclusive, M::kKey);
     }
   });
+  // Pinning holds the lines that the friction finds and follows.
+  if (forces.contact_line_pinning && !forces.contact_line_friction)
+    throw SceneError("/forces/contact_line_pinning",
+                     "needs /forces/contact_line_friction too: its region and speed window find "
+                     "and follow the contact lines (zeta may be 0)");
 }
 
 // What a model may resolve once the scene is read (Eq. 18 needs eta and L0).
