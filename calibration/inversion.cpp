@@ -8,10 +8,10 @@
 
 namespace dca::calibration {
 
-double curve_misfit(const std::vector<LabPoint>& lab, const CurveModel& model, double eta_star) {
+double curve_misfit(const std::vector<LabPoint>& lab, const CurveModel& model, double x) {
   double s = 0;
   for (const auto& p : lab) {
-    const double th = model(p.ca, eta_star);
+    const double th = model(p.ca, x);
     // A model without an angle there (beyond 180 deg) is penalised, not skipped,
     // so the optimiser cannot escape into it.
     const double r = std::isfinite(th) ? th - p.theta_d : 180.0;
@@ -21,11 +21,11 @@ double curve_misfit(const std::vector<LabPoint>& lab, const CurveModel& model, d
   return s / lab.size();
 }
 
-InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveModel& model,
-                                double eta_lo, double eta_hi) {
+InversionResult invert_parameter(const std::vector<LabPoint>& lab, const CurveModel& model,
+                                 double value_lo, double value_hi) {
   if (lab.empty()) throw std::invalid_argument("the lab curve has no points");
-  if (!(eta_lo >= 0 && eta_hi > eta_lo && std::isfinite(eta_hi)))
-    throw std::invalid_argument("eta* bounds: need 0 <= lo < hi");
+  if (!(value_lo >= 0 && value_hi > value_lo && std::isfinite(value_hi)))
+    throw std::invalid_argument("parameter bounds: need 0 <= lo < hi");
   InversionResult res;
   auto f = [&](double x) {
     ++res.evaluations;
@@ -35,12 +35,12 @@ InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveMod
   auto thunk = [](const std::vector<double>& x, std::vector<double>&, void* data) {
     return (*static_cast<Fn*>(data))(x[0]);
   };
-  std::vector<double> x{0.5 * (eta_lo + eta_hi)};
+  std::vector<double> x{0.5 * (value_lo + value_hi)};
   double best = 0;
   {
     nlopt::opt g(nlopt::GN_DIRECT_L, 1);
-    g.set_lower_bounds(eta_lo);
-    g.set_upper_bounds(eta_hi);
+    g.set_lower_bounds(value_lo);
+    g.set_upper_bounds(value_hi);
     g.set_min_objective(thunk, &f);
     g.set_maxeval(200);
     g.set_xtol_rel(1e-4);
@@ -48,18 +48,18 @@ InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveMod
   }
   {
     nlopt::opt l(nlopt::LN_BOBYQA, 1);
-    l.set_lower_bounds(eta_lo);
-    l.set_upper_bounds(eta_hi);
+    l.set_lower_bounds(value_lo);
+    l.set_upper_bounds(value_hi);
     l.set_min_objective(thunk, &f);
     l.set_xtol_rel(1e-10);
-    l.set_initial_step((eta_hi - eta_lo) * 1e-3);
+    l.set_initial_step((value_hi - value_lo) * 1e-3);
     l.set_maxeval(500);
     l.optimize(x, best);
   }
-  res.eta_star = x[0];
+  res.value = x[0];
   res.misfit = best;
-  const double span = eta_hi - eta_lo;
-  res.at_bound = x[0] - eta_lo < 1e-6 * span || eta_hi - x[0] < 1e-6 * span;
+  const double span = value_hi - value_lo;
+  res.at_bound = x[0] - value_lo < 1e-6 * span || value_hi - x[0] < 1e-6 * span;
   // chi^2 = n misfit when the lab gives sigmas; otherwise scale to a reduced
   // chi^2 of 1 at the best point.
   const bool sigmas =
@@ -76,8 +76,8 @@ InversionResult invert_eta_star(const std::vector<LabPoint>& lab, const CurveMod
     }
     return 0.5 * (inside + outside);
   };
-  res.lo = edge(x[0], eta_lo);
-  res.hi = edge(x[0], eta_hi);
+  res.lo = edge(x[0], value_lo);
+  res.hi = edge(x[0], value_hi);
   return res;
 }
 

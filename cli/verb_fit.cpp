@@ -51,30 +51,32 @@ int cmd_fit(const FitArgs& a, const Common& c) {
   std::printf("power law |cos theta_d - cos theta_s|%s = A Ca^B, %s space, Ca >= %g (%s)\n",
               a.form == "normalised" ? " / (1 + cos theta_s)" : "", a.space.c_str(), a.ca_min,
               a.study.empty() ? "all tube runs" : ("study " + a.study).c_str());
-  std::printf("%9s %-10s %8s %10s %10s %8s %7s %7s %4s %17s %8s  %s\n", "eta*", "direction",
-              "theta_s", "A", "+-", "B", "+-", "COR", "n", "Ca range", "paper B", "theta_s from");
+  std::printf("%9s %7s %-10s %8s %10s %10s %8s %7s %7s %4s %17s %8s  %s\n", "eta*", "zeta",
+              "direction", "theta_s", "A", "+-", "B", "+-", "COR", "n", "Ca range", "paper B",
+              "theta_s from");
   auto left_out = [](const studies::TubeFit& f) {
     if (f.skipped_failed.empty() && f.skipped_unmeasured.empty()) return;
     std::string ids;
     for (const auto& [id, why] : f.skipped_failed)
       ids += (ids.empty() ? "" : ", ") + std::to_string(id) + " " + why;
-    std::printf("%9s %-10s left out: %zu failed run(s)%s%s%s, %zu without a theta_d\n", "",
+    std::printf("%9s %7s %-10s left out: %zu failed run(s)%s%s%s, %zu without a theta_d\n", "", "",
                 f.direction.c_str(), f.skipped_failed.size(), ids.empty() ? "" : " (", ids.c_str(),
                 ids.empty() ? "" : ")", f.skipped_unmeasured.size());
   };
   for (const auto& f : fits) {
     if (!f.error.empty()) {
-      std::printf("%9.4g %-10s %8.2f  not fitted: %s\n", f.eta_star, f.direction.c_str(), f.theta_s,
-                  f.error.c_str());
+      std::printf("%9.4g %7.3g %-10s %8.2f  not fitted: %s\n", f.eta_star, f.zeta,
+                  f.direction.c_str(), f.theta_s, f.error.c_str());
       left_out(f);
       continue;
     }
     const auto& p = f.fit;
     char paper[16] = "-";
     if (f.paper_B) std::snprintf(paper, sizeof paper, "%.3f", *f.paper_B);
-    std::printf("%9.4g %-10s %8.2f %10.4g %10.2g %8.3f %7.3f %7.3f %4zu %8.2g-%-8.2g %8s  %s\n",
-                f.eta_star, f.direction.c_str(), f.theta_s, p.A, p.A_stderr, p.B, p.B_stderr, p.cor,
-                p.n, p.ca_lo, p.ca_hi, paper, f.theta_s_source.c_str());
+    std::printf(
+        "%9.4g %7.3g %-10s %8.2f %10.4g %10.2g %8.3f %7.3f %7.3f %4zu %8.2g-%-8.2g %8s  %s\n",
+        f.eta_star, f.zeta, f.direction.c_str(), f.theta_s, p.A, p.A_stderr, p.B, p.B_stderr, p.cor,
+        p.n, p.ca_lo, p.ca_hi, paper, f.theta_s_source.c_str());
     left_out(f);
   }
   std::printf("fits stored in %s (table fits)\n", a.db.c_str());
@@ -87,7 +89,8 @@ Verb add_fit(CLI::App& app, Common& c) {
   auto a = std::make_shared<FitArgs>();
   auto* fit = app.add_subcommand(
       "fit",
-      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta* and direction");
+      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta*, zeta and "
+      "direction");
   fit->add_option("--db", a->db, "SQLite store")->required();
   fit->add_option("--study", a->study, "only this study's runs (by name; default: all tube runs)");
   fit->add_option("--eta-star", a->eta_star, "only runs at this eta* (Pa s)");

@@ -208,12 +208,15 @@ def fig_inversion(ctx):
                      "after `dca fit`")
     f = rows[-1]
     r = f["res"]
+    # The inverted parameter names the keys: eta_star (the paper's) or zeta (contact-line friction).
+    key = r.get("param", "eta_star")
+    sym = "ζ" if key == "zeta" else "η*"
     lab = [p for p in r.get("lab") or [] if isinstance(p, dict) and ok(p.get("ca"), p.get("theta_d"))]
     prof = r.get("profile") or {}
-    pe = np.array([fnum(v) for v in prof.get("eta_star") or []])
+    pe = np.array([fnum(v) for v in prof.get(key) or []])
     pm = np.array([fnum(v) for v in prof.get("misfit") or []])
     if not lab or len(pe) == 0 or len(pe) != len(pm):
-        raise ValueError(f"inversion #{f['id']}: needs 'lab' points and a 'profile' with eta_star and "
+        raise ValueError(f"inversion #{f['id']}: needs 'lab' points and a 'profile' with {key} and "
                          "misfit of equal length")
     fig, (a0, a1) = plt.subplots(1, 2, figsize=(10, 4.2))
     sig = np.array([fnum(p.get("sigma")) for p in lab])
@@ -222,47 +225,77 @@ def fig_inversion(ctx):
     cv = r.get("curve") or {}
     cc = np.array([fnum(v) for v in cv.get("ca") or []])
     ct = np.array([fnum(v) for v in cv.get("theta_d") or []])
-    best, misfit = fnum(r.get("eta_star")), fnum(r.get("misfit"))
+    best, misfit = fnum(r.get(key)), fnum(r.get("misfit"))
     if len(cc) and len(cc) == len(ct):
-        a0.plot(cc, ct, "r-", label=f"surrogate at η* = {fmt(best)} Pa s")
+        a0.plot(cc, ct, "r-", label=f"surrogate at {sym} = {fmt(best)} Pa s")
+    # The other lab curves inverted for the same parameter and direction (the
+    # latest inversion of each), so that e.g. Jiang and Bracke stand side by side.
+    others = {}
+    for g in rows[:-1]:
+        gr = g["res"]
+        if (gr.get("param", "eta_star") == key and gr.get("direction") == r.get("direction")
+                and gr.get("target") != r.get("target")):
+            others[gr.get("target")] = g
+    colours = iter(["tab:green", "tab:purple", "tab:brown", "tab:olive", "tab:cyan"])
+    extra = []
+    for tgt, g in sorted(others.items(), key=lambda kv: str(kv[0]))[:5]:
+        gr, col = g["res"], next(colours)
+        glab = [p for p in gr.get("lab") or [] if isinstance(p, dict) and ok(p.get("ca"), p.get("theta_d"))]
+        gcv = gr.get("curve") or {}
+        gc = np.array([fnum(v) for v in gcv.get("ca") or []])
+        gt = np.array([fnum(v) for v in gcv.get("theta_d") or []])
+        name = os.path.basename(str(tgt))
+        if glab:
+            a0.plot([p["ca"] for p in glab], [p["theta_d"] for p in glab], "s", mfc="none", color=col,
+                    label=f"lab: {name}")
+        if len(gc) and len(gc) == len(gt):
+            a0.plot(gc, gt, "-", color=col, label=f"surrogate at {sym} = {fmt(fnum(gr.get(key)))} Pa s")
+        gp = gr.get("profile") or {}
+        gx = np.array([fnum(v) for v in gp.get(key) or []])
+        gy = np.array([fnum(v) for v in gp.get("misfit") or []])
+        if len(gx) and len(gx) == len(gy):
+            a1.plot(gx, gy, "--", color=col, label=f"misfit profile: {name}")
+        extra.append(f"{name}: {sym} = {fmt(fnum(gr.get(key)))} Pa s, misfit {fmt(fnum(gr.get('misfit')))}"
+                     f"{' (at a bound)' if gr.get('at_bound') else ''}")
     log_axes(a0, "Ca (–)", "θd (deg)")
     a0.legend(fontsize=7)
-    a0.set_title(f"lab curve and fitted model ({r.get('direction', '?')})")
+    a0.set_title(f"lab curve{'s' if extra else ''} and fitted model ({r.get('direction', '?')})")
     a1.plot(pe, pm, "-", color="tab:blue", label="misfit profile")
-    iv = dig(r, "interval", "eta_star")
+    iv = dig(r, "interval", key)
     if isinstance(iv, list) and len(iv) == 2 and ok(iv[0], iv[1]):
         a1.axvspan(iv[0], iv[1], color="tab:orange", alpha=0.2,
                    label=f"interval [{fmt(fnum(iv[0]))}, {fmt(fnum(iv[1]))}] Pa s")
     if ok(best, misfit):
-        a1.plot([best], [misfit], "r*", ms=12, label=f"best η* = {fmt(best)} Pa s")
+        a1.plot([best], [misfit], "r*", ms=12, label=f"best {sym} = {fmt(best)} Pa s")
     ver = r.get("verification")
-    if isinstance(ver, dict) and ok(ver.get("eta_star"), ver.get("misfit")):
-        a1.plot([ver["eta_star"]], [ver["misfit"]], "gD", label="verification (simulated)")
+    if isinstance(ver, dict) and ok(ver.get(key), ver.get("misfit")):
+        a1.plot([ver[key]], [ver["misfit"]], "gD", label="verification (simulated)")
     steps = [s for s in dig(r, "refinement", "steps") or [] if isinstance(s, dict)]
-    sm = [(s.get("eta_star"), s.get("simulated_misfit")) for s in steps
-          if ok(s.get("eta_star"), s.get("simulated_misfit"))]
+    sm = [(s.get(key), s.get("simulated_misfit")) for s in steps
+          if ok(s.get(key), s.get("simulated_misfit"))]
     if sm:
         a1.plot(*zip(*sm), "kx", label="refinement simulations")
-    a1.set_xlabel("η* (Pa s)")
+    a1.set_xlabel(f"{sym} (Pa s)")
     a1.set_ylabel(f"misfit, {r.get('misfit_units', 'units unknown')}")
     a1.grid(alpha=0.25)
     a1.legend(fontsize=7)
-    a1.set_title("misfit against η*")
-    fig.suptitle(f"Inversion #{f['id']}: the η* that best matches a lab curve")
-    cap = (f"Target {r.get('target', '?')}, {r.get('direction', '?')}; best η* = {fmt(best)} Pa s"
+    a1.set_title(f"misfit against {sym}")
+    fig.suptitle(f"Inversion #{f['id']}: the {sym} that best matches a lab curve")
+    cap = (f"Target {r.get('target', '?')}, {r.get('direction', '?')}; best {sym} = {fmt(best)} Pa s"
            f"{' (at a bound of the fitted range)' if r.get('at_bound') else ''}, misfit {fmt(misfit)} "
            f"{r.get('misfit_units', '')}; refinement: {dig(r, 'refinement', 'stop_reason') or '–'}; "
-           + (f"verification misfit {fmt(fnum(ver.get('misfit')))} at η* = {fmt(fnum(ver.get('eta_star')))}."
-              if isinstance(ver, dict) else "no verification stored."))
+           + (f"verification misfit {fmt(fnum(ver.get('misfit')))} at {sym} = {fmt(fnum(ver.get(key)))}."
+              if isinstance(ver, dict) else "no verification stored.")
+           + (" Also shown: " + "; ".join(extra) + "." if extra else ""))
     tabs = [("Lab points", ["Ca (–)", "θd (deg)", "σ (deg)"],
              [[p.get("ca"), p.get("theta_d"), p.get("sigma")] for p in lab]),
-            ("Surrogate fits", ["fit id", "η* (Pa s)", "A", "B", "θs (deg)", "study"],
-             [[s.get("fit_id"), s.get("eta_star"), s.get("A"), s.get("B"), s.get("theta_s"), s.get("study")]
+            ("Surrogate fits", ["fit id", f"{sym} (Pa s)", "A", "B", "θs (deg)", "study"],
+             [[s.get("fit_id"), s.get(key), s.get("A"), s.get("B"), s.get("theta_s"), s.get("study")]
               for s in dig(r, "surrogate", "fits") or [] if isinstance(s, dict)]),
-            ("Refinement steps", ["η* (Pa s)", "reason", "predicted misfit", "simulated misfit",
+            ("Refinement steps", [f"{sym} (Pa s)", "reason", "predicted misfit", "simulated misfit",
                                   "best after", "misfit after"],
-             [[s.get("eta_star"), s.get("reason"), s.get("predicted_misfit"), s.get("simulated_misfit"),
+             [[s.get(key), s.get("reason"), s.get("predicted_misfit"), s.get("simulated_misfit"),
                s.get("best_after"), s.get("misfit_after")] for s in steps]),
-            ("Misfit profile", ["η* (Pa s)", "misfit"], [[a, b] for a, b in zip(pe.tolist(), pm.tolist())])]
+            ("Misfit profile", [f"{sym} (Pa s)", "misfit"], [[a, b] for a, b in zip(pe.tolist(), pm.tolist())])]
     return {"fig": fig, "caption": cap, "tables": tabs,
             "prov": store.provenance(f["run_ids"], [r.get("study")])}

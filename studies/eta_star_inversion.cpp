@@ -1,5 +1,7 @@
 #include "studies/eta_star_inversion.hpp"
 
+#include "core/scene_io/aliases.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -31,8 +33,15 @@ void set_eq18_from_run(db::Store& store, std::int64_t run_id, FitNode& n) {
     n.area_over_L0 = s["forces"]["interfacial_viscosity"].value("area_over_L0", 1.0);
 }
 
+InvertParam invert_param(const std::string& name) {
+  if (name == "eta_star") return {name, core::expand_alias(name), "eta*", "zeta"};
+  if (name == "zeta") return {name, core::expand_alias(name), "zeta", "eta_star"};
+  throw std::invalid_argument("--param: '" + name + "'; allowed eta_star, slip_length, zeta");
+}
+
 std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direction,
-                                     const std::optional<std::string>& study) {
+                                     const std::optional<std::string>& study,
+                                     const InvertParam& param) {
   std::map<double, FitNode> latest;  // fits() is in id order: later ones replace
   for (const auto& rec : store.fits()) {
     if (rec.kind != "power_law") continue;
@@ -42,11 +51,15 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
       continue;
     if (study && j.value("study", "") != *study) continue;
     FitNode n;
-    n.eta_star = j["eta_star"].get<double>();
+    n.eta_star = number_or(j, "eta_star", 0.0);
+    n.zeta = number_or(j, "zeta", 0.0);  // fits from before the friction have none
+    n.value = param.of(n);
     n.A = j["A"].get<double>();
     n.B = j["B"].get<double>();
     n.theta_s = j["theta_s"].get<double>();
     n.ca_min = number_or(j, "ca_min", 0.0);
+    n.ca_lo = number_or(j, "ca_lo", 0.0);
+    n.ca_hi = number_or(j, "ca_hi", 0.0);
     n.normalised = j.value("form", "plain") == "normalised";
     n.options.form = n.normalised ? calibration::FitForm::normalised : calibration::FitForm::plain;
     n.options.space = j.value("space", "linear") == "log" ? calibration::FitSpace::log
@@ -57,7 +70,18 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
     n.study = j.value("study", "");
     n.fit_id = rec.id;
     if (!rec.run_ids.empty()) set_eq18_from_run(store, rec.run_ids.front(), n);
-    latest[n.eta_star] = n;
+    // One family: a surrogate in zeta through fits at different eta* (or the
+    // reverse) would read the other parameter's effect as this one's.
+    if (!latest.empty()) {
+      const FitNode& f0 = latest.begin()->second;
+      const double o0 = param.other_of(f0);
+      if (std::abs(param.other_of(n) - o0) > 1e-12 * std::max(1.0, std::abs(o0)))
+        throw std::invalid_argument("the " + direction + " fits differ in " + param.other +
+                                    " as well as in " + param.name + " (fits " +
+                                    std::to_string(f0.fit_id) + " and " + std::to_string(n.fit_id) +
+                                    "): give --study to invert one family");
+    }
+    latest[n.value] = n;
   }
   std::vector<FitNode> out;
   for (const auto& [e, n] : latest) out.push_back(n);
@@ -68,15 +92,15 @@ namespace {
 
 // Monotone piecewise-cubic Hermite interpolation (Fritsch & Carlson 1980,
 // SIAM J. Numer. Anal. 17:238, with the three-point end slopes of Fritsch &
-// Butland) of v(node) in eta*, on the interval [k, k + 1] at fraction f.
+// Butland) of v(node) in the parameter, on the interval [k, k + 1] at fraction f.
 // Linear between two nodes. Smooth across nodes, so the misfit has no kink,
-// and no false minimum, on a simulated eta*; monotone, so a noisy fit does not
+// and no false minimum, on a simulated value; monotone, so a noisy fit does not
 // make it overshoot.
 template <class V>
 double pchip(const std::vector<FitNode>& n, std::size_t k, double f, V v) {
   if (n.size() < 2) return v(n[0]);
   const std::size_t m = n.size() - 1;  // intervals
-  auto h = [&](std::size_t i) { return n[i + 1].eta_star - n[i].eta_star; };
+  auto h = [&](std::size_t i) { return n[i + 1].value - n[i].value; };
   auto del = [&](std::size_t i) { return (v(n[i + 1]) - v(n[i])) / h(i); };
   auto slope = [&](std::size_t i) {
     if (m == 1) return del(0);
@@ -105,17 +129,15 @@ double pchip(const std::vector<FitNode>& n, std::size_t k, double f, V v) {
 
 }  // namespace
 
-double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double eta_star,
+double surrogate_theta(const std::vector<FitNode>& nodes, double ca, double x,
                        const std::string& direction) {
-  if (nodes.empty() || eta_star < nodes.front().eta_star - 1e-15 ||
-      eta_star > nodes.back().eta_star + 1e-15)
+  if (nodes.empty() || x < nodes.front().value - 1e-15 || x > nodes.back().value + 1e-15)
     return std::nan("");
   std::size_t k = 0;
-  while (k + 2 < nodes.size() && eta_star > nodes[k + 1].eta_star) ++k;
+  while (k + 2 < nodes.size() && x > nodes[k + 1].value) ++k;
   const FitNode& a = nodes[k];
   const FitNode& b = nodes.size() > 1 ? nodes[k + 1] : nodes[k];
-  const double f =
-      b.eta_star > a.eta_star ? (eta_star - a.eta_star) / (b.eta_star - a.eta_star) : 0;
+  const double f = b.value > a.value ? (x - a.value) / (b.value - a.value) : 0;
   const double lnA = pchip(nodes, k, f, [](const FitNode& n) { return std::log(n.A); });
   const double B = pchip(nodes, k, f, [](const FitNode& n) { return n.B; });
   const double ts = pchip(nodes, k, f, [](const FitNode& n) { return n.theta_s; });
@@ -133,14 +155,14 @@ calibration::InversionResult invert_surrogate(const std::vector<calibration::Lab
                                               const std::vector<FitNode>& nodes,
                                               const std::string& direction) {
   const auto model = [&](double ca, double e) { return surrogate_theta(nodes, ca, e, direction); };
-  return calibration::invert_eta_star(lab, model, nodes.front().eta_star, nodes.back().eta_star);
+  return calibration::invert_parameter(lab, model, nodes.front().value, nodes.back().value);
 }
 
 double node_misfit(const std::vector<calibration::LabPoint>& lab, const FitNode& node,
                    const std::string& direction) {
   const std::vector<FitNode> one{node};
   const auto model = [&](double ca, double e) { return surrogate_theta(one, ca, e, direction); };
-  return calibration::curve_misfit(lab, model, node.eta_star);
+  return calibration::curve_misfit(lab, model, node.value);
 }
 
 namespace {
@@ -158,59 +180,61 @@ RefinedInversion refine_inversion(const std::vector<calibration::LabPoint>& lab,
                                   std::vector<FitNode> nodes, const std::string& direction,
                                   const SimulateAt& simulate, const RefineOptions& opt) {
   if (nodes.size() < 2)
-    throw std::invalid_argument("refinement needs at least 2 fitted eta* to start from");
+    throw std::invalid_argument("refinement needs at least 2 fitted " + opt.label +
+                                " to start from");
   std::sort(nodes.begin(), nodes.end(),
-            [](const FitNode& a, const FitNode& b) { return a.eta_star < b.eta_star; });
-  if (!(opt.eta_lo >= 0 && opt.eta_lo <= nodes.front().eta_star &&
-        opt.eta_hi >= nodes.back().eta_star && std::isfinite(opt.eta_hi)))
+            [](const FitNode& a, const FitNode& b) { return a.value < b.value; });
+  const char* L = opt.label.c_str();
+  if (!(opt.value_lo >= 0 && opt.value_lo <= nodes.front().value &&
+        opt.value_hi >= nodes.back().value && std::isfinite(opt.value_hi)))
     throw std::invalid_argument(
-        fmt("eta* bounds: the allowed range must contain the fitted eta* [%g, %g] Pa s",
-            nodes.front().eta_star, nodes.back().eta_star));
+        fmt("%s bounds: the allowed range must contain the fitted values [%g, %g] Pa s", L,
+            nodes.front().value, nodes.back().value));
   if (opt.max_simulations < 0) throw std::invalid_argument("refinement cap must be >= 0");
-  const double range = opt.eta_hi - opt.eta_lo;
-  // "At" an eta*: within eta_rel_tol of it, and never finer than 1e-4 of the range.
-  const auto tol_at = [&](double e) { return std::max(opt.eta_rel_tol * e, 1e-4 * range); };
+  const double range = opt.value_hi - opt.value_lo;
+  // "At" a value: within value_rel_tol of it, and never finer than 1e-4 of the range.
+  const auto tol_at = [&](double e) { return std::max(opt.value_rel_tol * e, 1e-4 * range); };
   RefinedInversion out;
   out.inv = invert_surrogate(lab, nodes, direction);
   out.stop_reason = "the cap of " + std::to_string(opt.max_simulations) + " simulations";
   while (static_cast<int>(out.steps.size()) < opt.max_simulations) {
-    const double lo_n = nodes.front().eta_star, hi_n = nodes.back().eta_star;
-    const double span = hi_n - lo_n, best = out.inv.eta_star, tol = tol_at(best);
+    const double lo_n = nodes.front().value, hi_n = nodes.back().value;
+    const double span = hi_n - lo_n, best = out.inv.value, tol = tol_at(best);
     RefineStep st;
     bool extend = false;
     // Outside the data: the interval (or the best) reaches the lowest or the
-    // highest simulated eta*, and the allowed range goes on beyond it, so the
+    // highest simulated value, and the allowed range goes on beyond it, so the
     // lab curve does not exclude what no simulation has seen.
-    const bool open_lo = out.inv.lo - lo_n <= tol && lo_n - opt.eta_lo > tol;
-    const bool open_hi = hi_n - out.inv.hi <= tol && opt.eta_hi - hi_n > tol;
+    const bool open_lo = out.inv.lo - lo_n <= tol && lo_n - opt.value_lo > tol;
+    const bool open_hi = hi_n - out.inv.hi <= tol && opt.value_hi - hi_n > tol;
     if (open_lo && (!open_hi || best - lo_n <= hi_n - best)) {
-      st.eta_star = std::max(opt.eta_lo, lo_n - span);
+      st.value = std::max(opt.value_lo, lo_n - span);
       st.reason =
-          fmt("outside the data: the interval reaches the lowest simulated eta* (%g)", lo_n);
+          fmt("outside the data: the interval reaches the lowest simulated %s (%g)", L, lo_n);
       extend = true;
     } else if (open_hi) {
-      // At least double eta*: the effect of eta* is slow, small steps waste runs.
-      st.eta_star = std::min(opt.eta_hi, hi_n + std::max(span, hi_n - opt.eta_lo));
+      // At least double it: the parameters act slowly, small steps waste runs.
+      st.value = std::min(opt.value_hi, hi_n + std::max(span, hi_n - opt.value_lo));
       st.reason =
-          fmt("outside the data: the interval reaches the highest simulated eta* (%g)", hi_n);
+          fmt("outside the data: the interval reaches the highest simulated %s (%g)", L, hi_n);
       extend = true;
     } else {
-      // The simulated eta* either side of the best: the surrogate is
+      // The simulated values either side of the best: the surrogate is
       // uncertain across that bracket, unless one of them is as close to the
       // best as the lab curve can tell apart.
       std::size_t k = 0;
-      while (k + 2 < nodes.size() && best > nodes[k + 1].eta_star) ++k;
-      const double a = nodes[k].eta_star, b = nodes[k + 1].eta_star;
+      while (k + 2 < nodes.size() && best > nodes[k + 1].value) ++k;
+      const double a = nodes[k].value, b = nodes[k + 1].value;
       const double limit = std::max(tol, opt.interval_fraction * 0.5 * (out.inv.hi - out.inv.lo));
       if (std::min(best - a, b - best) <= limit) {
         out.stop_reason =
-            fmt("resolved: the simulated eta* = %g is within %g Pa s of the best (the larger of %g "
-                "of eta* and %g of the interval's half-width)",
-                best - a <= b - best ? a : b, limit, opt.eta_rel_tol, opt.interval_fraction);
+            fmt("resolved: the simulated %s = %g is within %g Pa s of the best (the larger of %g "
+                "of it and %g of the interval's half-width)",
+                L, best - a <= b - best ? a : b, limit, opt.value_rel_tol, opt.interval_fraction);
         break;
       }
-      st.eta_star = best;
-      st.reason = fmt("uncertain: the best eta* lies between the simulated %g and %g", a, b);
+      st.value = best;
+      st.reason = fmt("uncertain: the best %s lies between the simulated %g and %g", L, a, b);
     }
     {
       const std::vector<FitNode>& n = nodes;
@@ -218,37 +242,37 @@ RefinedInversion refine_inversion(const std::vector<calibration::LabPoint>& lab,
       // Outside the nodes the surrogate has no prediction; the misfit at the
       // nearest node stands in for it.
       st.predicted_misfit = calibration::curve_misfit(
-          lab, model, std::clamp(st.eta_star, nodes.front().eta_star, nodes.back().eta_star));
+          lab, model, std::clamp(st.value, nodes.front().value, nodes.back().value));
     }
     std::string err;
-    const auto node = simulate(st.eta_star, err);
+    const auto node = simulate(st.value, err);
     if (!node) {
       st.simulated_misfit = std::nan("");
-      st.best_after = out.inv.eta_star;
+      st.best_after = out.inv.value;
       st.misfit_after = out.inv.misfit;
       out.steps.push_back(st);
-      out.stop_reason = fmt("the simulation at eta* = %g failed: ", st.eta_star) + err;
+      out.stop_reason = fmt("the simulation at %s = %g failed: ", L, st.value) + err;
       break;
     }
     FitNode nn = *node;
-    nn.eta_star = st.eta_star;
+    nn.value = st.value;
     st.simulated_misfit = node_misfit(lab, nn, direction);
     auto at = std::find_if(nodes.begin(), nodes.end(), [&](const FitNode& x) {
-      return std::abs(x.eta_star - nn.eta_star) <= 1e-12 * std::max(1.0, range);
+      return std::abs(x.value - nn.value) <= 1e-12 * std::max(1.0, range);
     });
     if (at != nodes.end())
       *at = nn;
     else
-      nodes.insert(std::upper_bound(
-                       nodes.begin(), nodes.end(), nn,
-                       [](const FitNode& x, const FitNode& y) { return x.eta_star < y.eta_star; }),
-                   nn);
+      nodes.insert(
+          std::upper_bound(nodes.begin(), nodes.end(), nn,
+                           [](const FitNode& x, const FitNode& y) { return x.value < y.value; }),
+          nn);
     out.inv = invert_surrogate(lab, nodes, direction);
-    st.best_after = out.inv.eta_star;
+    st.best_after = out.inv.value;
     st.misfit_after = out.inv.misfit;
     out.steps.push_back(st);
     const double dm = std::abs(st.simulated_misfit - st.predicted_misfit);
-    const double moved = std::abs(st.best_after - st.eta_star);
+    const double moved = std::abs(st.best_after - st.value);
     const double tol_after = tol_at(st.best_after);
     if (!extend &&
         dm <= opt.misfit_rel_tol * std::max(st.predicted_misfit, st.simulated_misfit) +
@@ -259,10 +283,10 @@ RefinedInversion refine_inversion(const std::vector<calibration::LabPoint>& lab,
       break;
     }
   }
-  double nearest = tol_at(out.inv.eta_star);
+  double nearest = tol_at(out.inv.value);
   for (const auto& n : nodes)
-    if (std::abs(n.eta_star - out.inv.eta_star) <= nearest) {
-      nearest = std::abs(n.eta_star - out.inv.eta_star);
+    if (std::abs(n.value - out.inv.value) <= nearest) {
+      nearest = std::abs(n.value - out.inv.value);
       out.node_at_best = n;
       out.node_at_best_misfit = node_misfit(lab, n, direction);
     }

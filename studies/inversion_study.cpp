@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "calibration/inversion.hpp"
@@ -34,9 +35,11 @@ std::vector<calibration::LabPoint> lab_points(const InversionRequest& req) {
   return use;
 }
 
-// The --verify spec with eta* = e and the lab's direction in place of any
-// eta*, slip-length or direction axis it varies, named after its role.
-StudySpec sweep_spec(const InversionRequest& req, double e, const std::string& role) {
+// The --verify spec with the parameter at e and the lab's direction in place
+// of any eta*, slip-length, zeta or direction axis it varies, named after its
+// role.
+StudySpec sweep_spec(const InversionRequest& req, const InvertParam& param, double e,
+                     const std::string& role) {
   json spec = core::read_json_file(req.verify);
   if (!spec.is_object() || !spec.contains("vary") || !spec["vary"].is_array())
     throw std::invalid_argument("--verify: '" + req.verify + "' is not a sweep spec with /vary");
@@ -44,11 +47,11 @@ StudySpec sweep_spec(const InversionRequest& req, double e, const std::string& r
   for (const auto& ax : spec["vary"]) {
     const std::string p = expand_param(ax.value("param", ""));
     if (p == "forces.interfacial_viscosity.eta_star" || p == "substrate.direction" ||
-        p == "forces.interfacial_viscosity.slip_length")
+        p == "forces.interfacial_viscosity.slip_length" || p == param.path)
       continue;
     vary.push_back(ax);
   }
-  vary.push_back({{"param", "eta_star"}, {"values", {e}}});
+  vary.push_back({{"param", param.path}, {"values", {e}}});
   vary.push_back({{"param", "direction"}, {"values", {req.direction}}});
   spec["vary"] = vary;
   char name[128];
@@ -64,17 +67,17 @@ StudySpec sweep_spec(const InversionRequest& req, double e, const std::string& r
 // fitted with the stored fits' options; their records for the result.
 class Sweeps {
  public:
-  Sweeps(db::Store& store, const InversionRequest& req, const std::vector<FitNode>& nodes,
-         const InversionWatch& watch)
-      : store_(store), req_(req), nodes_(nodes), watch_(watch) {}
+  Sweeps(db::Store& store, const InversionRequest& req, const InvertParam& param,
+         const std::vector<FitNode>& nodes, const InversionWatch& watch)
+      : store_(store), req_(req), param_(param), nodes_(nodes), watch_(watch) {}
 
-  // The node at eta* = e, or nullopt with `error` set.
+  // The node at value e, or nullopt with `error` set.
   std::optional<FitNode> at(double e, const std::string& role, std::string& error) {
-    const StudySpec spec = sweep_spec(req_, e, role);
+    const StudySpec spec = sweep_spec(req_, param_, e, role);
     if (watch_.note) {
       char line[256];
-      std::snprintf(line, sizeof line, "%s: sweep at eta* = %g Pa s (%s)", role.c_str(), e,
-                    spec.name.c_str());
+      std::snprintf(line, sizeof line, "%s: sweep at %s = %g Pa s (%s)", role.c_str(),
+                    param_.label.c_str(), e, spec.name.c_str());
       watch_.note(line);
     }
     StudyOptions opt;
@@ -84,7 +87,7 @@ class Sweeps {
     if (watch_.study_done) watch_.study_done(out);
     const StudyReport& rep = out.report;
     ran_ += static_cast<int>(rep.ran);
-    json rec = {{"role", role},   {"study", spec.name},   {"eta_star", e},
+    json rec = {{"role", role},   {"study", spec.name},   {param_.name, e},
                 {"ran", rep.ran}, {"reused", rep.reused}, {"failed", rep.failed}};
     std::optional<FitNode> node = fit(spec.name, e, error);
     if (node)
@@ -99,11 +102,11 @@ class Sweeps {
 
  private:
   // theta_s of the surrogate at e (its rate-independent limit; the nearest
-  // fitted eta* outside their range), and the stored fits' options.
+  // fitted value outside their range), and the stored fits' options.
   std::optional<FitNode> fit(const std::string& study, double e, std::string& error) {
     TubeFitOptions fo;
     fo.study = study;
-    const double ec = std::clamp(e, nodes_.front().eta_star, nodes_.back().eta_star);
+    const double ec = std::clamp(e, nodes_.front().value, nodes_.back().value);
     fo.theta_s_advancing = fo.theta_s_receding =
         surrogate_theta(nodes_, 1e-300, ec, req_.direction);
     fo.fit = nodes_.front().options;
@@ -119,6 +122,10 @@ class Sweeps {
                  vf[0].fit.ca_min,
                  nodes_.front().normalised,
                  vf[0].fit_id};
+    node.eta_star = vf[0].eta_star;
+    node.zeta = vf[0].zeta;
+    node.ca_lo = vf[0].fit.ca_lo;
+    node.ca_hi = vf[0].fit.ca_hi;
     node.options = fo.fit;
     node.study = study;
     if (!vf[0].run_ids.empty()) set_eq18_from_run(store_, vf[0].run_ids.front(), node);
@@ -127,6 +134,7 @@ class Sweeps {
 
   db::Store& store_;
   const InversionRequest& req_;
+  const InvertParam& param_;
   const std::vector<FitNode>& nodes_;  // the stored fits, before refinement
   const InversionWatch& watch_;
   json records_ = json::array();
@@ -137,26 +145,36 @@ double slip_at(const FitNode& n0, double e) {
   return core::InterfacialViscosity::slip_from_eta_star(n0.eta, n0.L0, e, n0.area_over_L0);
 }
 
-json inversion_json(const InversionRequest& req, const std::vector<calibration::LabPoint>& use,
-                    const RefinedInversion& ref, const RefineOptions& ro) {
+// Keys name the parameter ("eta_star" or "zeta"); an eta* inversion also
+// gives the slip length through Eq. 18, a zeta one the other parameters the
+// fitted runs shared.
+json inversion_json(const InversionRequest& req, const InvertParam& P,
+                    const std::vector<calibration::LabPoint>& use, const RefinedInversion& ref,
+                    const RefineOptions& ro) {
   const auto& inv = ref.inv;
   const auto& n0 = ref.nodes.front();
-  json j = {{"eta_star", inv.eta_star},
-            {"slip_length", finite(slip_at(n0, inv.eta_star))},
-            {"interval",
-             {{"eta_star", {inv.lo, inv.hi}},
-              {"slip_length", {finite(slip_at(n0, inv.hi)), finite(slip_at(n0, inv.lo))}}}},
-            {"misfit", inv.misfit},
-            {"misfit_units", use.front().sigma > 0 ? "chi^2 / n (lab sigmas)" : "deg^2 (mean)"},
-            {"at_bound", inv.at_bound},
-            {"direction", req.direction},
-            {"points", use.size()},
-            {"method", inv.method},
-            {"evaluations", inv.evaluations},
-            {"slip_from", {{"eta", n0.eta}, {"L0", n0.L0}, {"equation", "Bao et al. Eq. 18"}}}};
+  const bool eq18 = P.name == "eta_star";
+  json j = {
+      {"param", P.name},
+      {P.name, inv.value},
+      {"slip_length", eq18 ? finite(slip_at(n0, inv.value)) : json(nullptr)},
+      {"interval",
+       {{P.name, {inv.lo, inv.hi}},
+        {"slip_length",
+         eq18 ? json{finite(slip_at(n0, inv.hi)), finite(slip_at(n0, inv.lo))} : json(nullptr)}}},
+      {"misfit", inv.misfit},
+      {"misfit_units", use.front().sigma > 0 ? "chi^2 / n (lab sigmas)" : "deg^2 (mean)"},
+      {"at_bound", inv.at_bound},
+      {"direction", req.direction},
+      {"points", use.size()},
+      {"method", inv.method},
+      {"evaluations", inv.evaluations},
+      {"slip_from", eq18 ? json{{"eta", n0.eta}, {"L0", n0.L0}, {"equation", "Bao et al. Eq. 18"}}
+                         : json(nullptr)},
+      {"held", {{P.other, P.other_of(n0)}}}};
   json fits = json::array();
   for (const auto& n : ref.nodes)
-    fits.push_back({{"eta_star", n.eta_star},
+    fits.push_back({{P.name, n.value},
                     {"A", n.A},
                     {"B", n.B},
                     {"theta_s", n.theta_s},
@@ -164,48 +182,48 @@ json inversion_json(const InversionRequest& req, const std::vector<calibration::
                     {"study", n.study}});
   j["surrogate"] = {
       {"fits", fits},
-      {"eta_star_range", {n0.eta_star, ref.nodes.back().eta_star}},
-      {"interpolation", "ln A, B, theta_s: monotone cubic (Fritsch-Carlson) in eta*"}};
+      {P.name + "_range", {n0.value, ref.nodes.back().value}},
+      {"interpolation", "ln A, B, theta_s: monotone cubic (Fritsch-Carlson) in " + P.label}};
   json steps = json::array();
   for (const auto& st : ref.steps)
-    steps.push_back({{"eta_star", st.eta_star},
+    steps.push_back({{P.name, st.value},
                      {"reason", st.reason},
                      {"predicted_misfit", st.predicted_misfit},
                      {"simulated_misfit", finite(st.simulated_misfit)},
                      {"best_after", st.best_after},
                      {"misfit_after", st.misfit_after}});
   j["refinement"] = {{"max_simulations", req.refine},
-                     {"eta_star_bounds", {ro.eta_lo, ro.eta_hi}},
+                     {P.name + "_bounds", {ro.value_lo, ro.value_hi}},
                      {"steps", steps},
                      {"stop_reason", ref.stop_reason}};
   return j;
 }
 
-// The verification: a simulated sweep at the best eta*, its own fit's
-// misfit beside the surrogate's. Refinement that ended on a simulated eta*
+// The verification: a simulated sweep at the best value, its own fit's
+// misfit beside the surrogate's. Refinement that ended on a simulated value
 // has it already.
 json verification(const std::vector<calibration::LabPoint>& use, const InversionRequest& req,
-                  const RefinedInversion& ref, Sweeps& sweeps) {
+                  const InvertParam& P, const RefinedInversion& ref, Sweeps& sweeps) {
   if (ref.node_at_best)
     return {{"study", ref.node_at_best->study},
-            {"eta_star", ref.node_at_best->eta_star},
+            {P.name, ref.node_at_best->value},
             {"misfit", ref.node_at_best_misfit},
             {"A", ref.node_at_best->A},
             {"B", ref.node_at_best->B},
             {"fit_id", ref.node_at_best->fit_id},
             {"ran", 0},
-            {"from", "a simulated eta* at the best (no new run)"}};
+            {"from", "a simulated " + P.label + " at the best (no new run)"}};
   std::string err;
-  const auto vn = sweeps.at(ref.inv.eta_star, "verify", err);
+  const auto vn = sweeps.at(ref.inv.value, "verify", err);
   json ver = sweeps.records().back();
   ver["misfit"] = vn ? json(node_misfit(use, *vn, req.direction)) : json(nullptr);
   return ver;
 }
 
 // Stored in the fits table (kind "inversion") with what a report draws: the
-// lab points, the surrogate's curve at the best eta* and the misfit profile
+// lab points, the surrogate's curve at the best value and the misfit profile
 // over the fitted range; linked to the runs of the fits it used.
-std::int64_t store_inversion(db::Store& store, const InversionRequest& req,
+std::int64_t store_inversion(db::Store& store, const InversionRequest& req, const InvertParam& P,
                              const std::vector<calibration::LabPoint>& use,
                              const RefinedInversion& ref, const json& j) {
   json rec_j = j;
@@ -226,17 +244,17 @@ std::int64_t store_inversion(db::Store& store, const InversionRequest& req,
   for (int k = 0; k < 60; ++k) {
     const double ca = ca_hi > ca_lo ? ca_lo * std::pow(ca_hi / ca_lo, k / 59.0) : ca_lo;
     cca.push_back(ca);
-    cth.push_back(finite(final_model(ca, ref.inv.eta_star)));
+    cth.push_back(finite(final_model(ca, ref.inv.value)));
   }
   rec_j["curve"] = {{"ca", cca}, {"theta_d", cth}};
   json pe = json::array(), pm = json::array();
-  const double e0 = ref.nodes.front().eta_star, e1 = ref.nodes.back().eta_star;
+  const double e0 = ref.nodes.front().value, e1 = ref.nodes.back().value;
   for (int k = 0; k < 81; ++k) {
     const double e = e0 + (e1 - e0) * k / 80.0;
     pe.push_back(e);
     pm.push_back(finite(calibration::curve_misfit(use, final_model, e)));
   }
-  rec_j["profile"] = {{"eta_star", pe}, {"misfit", pm}};
+  rec_j["profile"] = {{P.name, pe}, {"misfit", pm}};
   db::ResultRecord rec;
   rec.kind = "inversion";
   if (!req.study.empty())
@@ -252,6 +270,30 @@ std::int64_t store_inversion(db::Store& store, const InversionRequest& req,
   return store.store_fit(rec);
 }
 
+// The lab's Ca range against the fitted runs' (common to all fits): a lab
+// curve wholly outside it is refused, one reaching beyond it is flagged, as
+// the surrogate extrapolates the power law there.
+json ca_coverage(const std::vector<calibration::LabPoint>& use, const std::vector<FitNode>& nodes) {
+  double lab_lo = use.front().ca, lab_hi = use.front().ca;
+  for (const auto& p : use) lab_lo = std::min(lab_lo, p.ca), lab_hi = std::max(lab_hi, p.ca);
+  double fit_lo = 0, fit_hi = std::numeric_limits<double>::infinity();
+  for (const auto& n : nodes)
+    fit_lo = std::max(fit_lo, n.ca_lo), fit_hi = std::min(fit_hi, n.ca_hi);
+  if (!(fit_hi > 0) || !std::isfinite(fit_hi))
+    return {{"lab", {lab_lo, lab_hi}}, {"fits", nullptr}};
+  if (lab_hi < fit_lo || lab_lo > fit_hi) {
+    char msg[300];
+    std::snprintf(msg, sizeof msg,
+                  "--target: the lab curve's Ca range [%.3g, %.3g] lies outside the fitted runs' "
+                  "[%.3g, %.3g]: sweep Ca over the lab's range first",
+                  lab_lo, lab_hi, fit_lo, fit_hi);
+    throw std::invalid_argument(msg);
+  }
+  return {{"lab", {lab_lo, lab_hi}},
+          {"fits", {fit_lo, fit_hi}},
+          {"extrapolated", lab_lo < fit_lo * (1 - 1e-9) || lab_hi > fit_hi * (1 + 1e-9)}};
+}
+
 }  // namespace
 
 InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,
@@ -260,36 +302,40 @@ InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,
   const auto use = lab_points(req);
   const std::optional<std::string> study =
       req.study.empty() ? std::nullopt : std::optional(req.study);
-  const auto nodes = surrogate_nodes(store, req.direction, study);
+  const InvertParam P = invert_param(req.param);
+  const auto nodes = surrogate_nodes(store, req.direction, study, P);
   if (nodes.size() < 2)
     throw std::invalid_argument("the store holds " + std::to_string(nodes.size()) + " " +
-                                req.direction +
-                                " power-law fit(s) at distinct eta*; the surrogate needs 2: run a "
-                                "sweep over eta* and dca fit first");
-  const double eta_hi = req.eta_star_max ? *req.eta_star_max : 2 * nodes.back().eta_star;
-  if (!(eta_hi >= nodes.back().eta_star) || !std::isfinite(eta_hi))
-    throw std::invalid_argument("--eta-star-max: must be >= the largest fitted eta* (" +
-                                std::to_string(nodes.back().eta_star) + " Pa s) and finite");
+                                req.direction + " power-law fit(s) at distinct " + P.label +
+                                "; the surrogate needs 2: run a sweep over " + P.label +
+                                " and dca fit first");
+  const double value_hi = req.value_max ? *req.value_max : 2 * nodes.back().value;
+  if (!(value_hi >= nodes.back().value) || !std::isfinite(value_hi))
+    throw std::invalid_argument("--max: must be >= the largest fitted " + P.label + " (" +
+                                std::to_string(nodes.back().value) + " Pa s) and finite");
+  const json coverage = ca_coverage(use, nodes);
 
-  Sweeps sweeps(store, req, nodes, watch);
+  Sweeps sweeps(store, req, P, nodes, watch);
   RefineOptions ro;
+  ro.label = P.label;
   ro.max_simulations = req.refine;
-  ro.eta_lo = 0;
-  ro.eta_hi = eta_hi;
+  ro.value_lo = 0;
+  ro.value_hi = value_hi;
   InversionOutcome out;
   out.refined = refine_inversion(
       use, nodes, req.direction,
       [&](double e, std::string& err) { return sweeps.at(e, "refine", err); }, ro);
   const RefinedInversion& ref = out.refined;
   out.lab_points = use.size();
-  out.slip_length = slip_at(ref.nodes.front(), ref.inv.eta_star);
+  out.slip_length = P.name == "eta_star" ? slip_at(ref.nodes.front(), ref.inv.value) : std::nan("");
   json& j = out.result;
-  j = inversion_json(req, use, ref, ro);
-  if (!req.verify.empty()) j["verification"] = verification(use, req, ref, sweeps);
+  j = inversion_json(req, P, use, ref, ro);
+  if (!req.verify.empty()) j["verification"] = verification(use, req, P, ref, sweeps);
+  j["ca_coverage"] = coverage;
   j["sweeps"] = sweeps.records();
   j["simulations"] = sweeps.simulations();
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  j["fit_id"] = store_inversion(store, req, use, ref, j);
+  j["fit_id"] = store_inversion(store, req, P, use, ref, j);
   return out;
 }
 

@@ -1,8 +1,8 @@
-// dca invert's procedure: the eta* whose predicted theta_d(Ca) best matches a
-// lab curve, from the store's power-law fits (the surrogate,
-// studies/eta_star_inversion.hpp), refined by simulated sweeps at new eta*
-// and checked by a sweep at the best one. Each sweep is the --verify spec at
-// one eta* and direction, run as a study through run_study (so stored runs
+// dca invert's procedure: the eta* (or contact-line friction zeta) whose
+// predicted theta_d(Ca) best matches a lab curve, from the store's power-law
+// fits (the surrogate, studies/eta_star_inversion.hpp), refined by simulated
+// sweeps at new values and checked by a sweep at the best one. Each sweep is
+// the --verify spec at one value and direction, run as a study through run_study (so stored runs
 // are reused) and fitted like the stored fits. The result is stored in the
 // fits table (kind "inversion") with what a report draws.
 #pragma once
@@ -23,10 +23,11 @@ struct InversionRequest {
   std::optional<double> eta, gamma;  // for a speed column
   std::string study;                 // only this study's fits; "": every fit
   std::string direction = "advancing";
-  std::string verify;  // sweep spec over Ca; "": no simulation
-  int refine = 0;      // new eta* simulated at most (needs verify)
-  std::optional<double> eta_star_max;
-  int threads = 0;  // per run of a sweep; 0 = choose
+  std::string param = "eta_star";   // or "zeta"
+  std::string verify;               // sweep spec over Ca; "": no simulation
+  int refine = 0;                   // new values simulated at most (needs verify)
+  std::optional<double> value_max;  // the largest value refinement may simulate (Pa s)
+  int threads = 0;                  // per run of a sweep; 0 = choose
 };
 
 // How a caller follows the sweeps: a line before each, each study's progress
@@ -41,7 +42,7 @@ struct InversionOutcome {
   nlohmann::json result;  // what dca invert --json prints, with the stored fit_id
   RefinedInversion refined;
   std::size_t lab_points = 0;  // rows in the lab's direction
-  double slip_length = 0;      // at the best eta*, Eq. 18 (NaN where it has none)
+  double slip_length = 0;      // at the best eta*, Eq. 18 (NaN where it has none, and for zeta)
 };
 
 // Throws std::invalid_argument naming the flag or file at fault (a bad lab

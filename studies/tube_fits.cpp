@@ -4,6 +4,7 @@
 
 #include <map>
 #include <stdexcept>
+#include <tuple>
 #include "core/run_result.hpp"
 
 using nlohmann::json;
@@ -28,9 +29,13 @@ double num(const json& j, const char* k) {
 }  // namespace
 
 json to_json(const TubeFit& f) {
-  json j = {{"eta_star", f.eta_star}, {"direction", f.direction},
-            {"theta_s", f.theta_s},   {"theta_s_source", f.theta_s_source},
-            {"run_ids", f.run_ids},   {"fit_id", f.fit_id}};
+  json j = {{"eta_star", f.eta_star},
+            {"zeta", f.zeta},
+            {"direction", f.direction},
+            {"theta_s", f.theta_s},
+            {"theta_s_source", f.theta_s_source},
+            {"run_ids", f.run_ids},
+            {"fit_id", f.fit_id}};
   json failed = json::array();
   for (const auto& [id, why] : f.skipped_failed)
     failed.push_back({{"run_id", id}, {"termination", why}});
@@ -69,8 +74,8 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
       throw std::invalid_argument("--study: no study named '" + *opt.study + "' in the store");
     study_id = s->id;
   }
-  // (eta*, direction) -> rows with an angle, and the runs left out
-  std::map<std::pair<double, std::string>, Group> groups;
+  // (eta*, zeta, direction) -> rows with an angle, and the runs left out
+  std::map<std::tuple<double, double, std::string>, Group> groups;
   for (const auto& r : store.runs(study_id)) {
     const json scene = json::parse(r.scene_json, nullptr, false);
     const json sum = json::parse(r.summary_json, nullptr, false);
@@ -84,10 +89,15 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
         f.contains("interfacial_viscosity") && f["interfacial_viscosity"].is_object())
       eta = num(f["interfacial_viscosity"], "eta_star");
     if (!std::isfinite(eta)) eta = 0;
+    double zeta = 0;
+    if (const auto& f = scene.value("forces", json::object());
+        f.contains("contact_line_friction") && f["contact_line_friction"].is_object())
+      zeta = num(f["contact_line_friction"], "zeta");
+    if (!std::isfinite(zeta)) zeta = 0;
     if (opt.eta_star && std::abs(eta - *opt.eta_star) > 1e-12 * std::max(1.0, *opt.eta_star))
       continue;
     const std::string dir = scene["substrate"].value("direction", "advancing");
-    Group& g = groups[{eta, dir}];
+    Group& g = groups[{eta, zeta, dir}];
     if (core::is_failure_name(r.termination)) {
       g.failed.emplace_back(r.id, r.termination);
       continue;
@@ -110,8 +120,9 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
   for (auto& [key, group] : groups) {
     const auto& rows = group.rows;
     TubeFit f;
-    f.eta_star = key.first;
-    f.direction = key.second;
+    f.eta_star = std::get<0>(key);
+    f.zeta = std::get<1>(key);
+    f.direction = std::get<2>(key);
     f.skipped_failed = group.failed;
     f.skipped_unmeasured = group.unmeasured;
     if (rows.empty()) {
@@ -131,7 +142,8 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
       std::snprintf(buf, sizeof buf, "slowest run (Ca = %.3g)", slow->ca);
       f.theta_s_source = buf;
     }
-    if (std::abs(f.eta_star - 0.003) < 1e-9) f.paper_B = f.direction == "advancing" ? 0.531 : 0.406;
+    if (std::abs(f.eta_star - 0.003) < 1e-9 && f.zeta == 0)
+      f.paper_B = f.direction == "advancing" ? 0.531 : 0.406;
     std::vector<calibration::AnglePoint> pts;
     for (const auto& r : rows) {
       pts.push_back({r.ca, r.theta_d, r.theta_std});

@@ -1,5 +1,6 @@
 // Power-law fits of stored capillary-tube runs: the runs of a study (or the
-// whole store) grouped by eta* and direction, |cos theta_d - cos theta_s| =
+// whole store) grouped by eta*, contact-line friction zeta
+// and direction, |cos theta_d - cos theta_s| =
 // A Ca^B fitted per group (calibration/power_law_fit), each fit stored in the
 // store's fits table linked to its runs.
 #pragma once
@@ -22,7 +23,7 @@ struct TubeFitOptions {
 };
 
 struct TubeFit {
-  double eta_star = 0;
+  double eta_star = 0, zeta = 0;  // the paper's interfacial viscosity, the contact-line friction
   std::string direction;
   double theta_s = 0;
   std::string theta_s_source;  // "given" or "slowest run (Ca = ...)"

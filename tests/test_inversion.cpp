@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -10,7 +13,9 @@
 #include "calibration/correlations.hpp"
 #include "calibration/inversion.hpp"
 #include "calibration/lab_curve.hpp"
+#include "db/store.hpp"
 #include "studies/eta_star_inversion.hpp"
+#include "studies/inversion_study.hpp"
 
 using namespace dca::calibration;
 
@@ -31,8 +36,8 @@ TEST_CASE("Inversion: recovers a known eta* from the stand-in model to 1 %", "[i
       const double ca = 1e-4 * std::pow(1e3, k / 9.0);
       lab.push_back({ca, stand_in(ca, truth), 0.5, "advancing"});
     }
-    const auto r = invert_eta_star(lab, stand_in, 0.0, 0.01);
-    CHECK(r.eta_star == Approx(truth).epsilon(0.01));
+    const auto r = invert_parameter(lab, stand_in, 0.0, 0.01);
+    CHECK(r.value == Approx(truth).epsilon(0.01));
     CHECK(r.misfit < 1e-6);
     CHECK(r.lo <= truth);
     CHECK(r.hi >= truth);
@@ -48,11 +53,11 @@ TEST_CASE("Inversion: a target beyond the model's range ends at the bound and sa
     const double ca = 1e-3 * std::pow(10, k / 5.0);
     lab.push_back({ca, stand_in(ca, 0.02), 0, ""});
   }
-  const auto r = invert_eta_star(lab, stand_in, 0.0, 0.01);
+  const auto r = invert_parameter(lab, stand_in, 0.0, 0.01);
   CHECK(r.at_bound);
-  CHECK(r.eta_star == Approx(0.01).epsilon(1e-4));
-  CHECK_THROWS(invert_eta_star({}, stand_in, 0, 1));
-  CHECK_THROWS(invert_eta_star(lab, stand_in, 0.01, 0.0));
+  CHECK(r.value == Approx(0.01).epsilon(1e-4));
+  CHECK_THROWS(invert_parameter({}, stand_in, 0, 1));
+  CHECK_THROWS(invert_parameter(lab, stand_in, 0.01, 0.0));
 }
 
 TEST_CASE("Inversion: the surrogate interpolates stored fits between their eta*", "[inversion]") {
@@ -112,7 +117,7 @@ TEST_CASE("Inversion: a lab curve from the Bracke correlation inverts on a Brack
     const double ca = 1e-4 * std::pow(100, k / 7.0);
     lab.push_back({ca, bracke_1989(ca, 69.53), 0, "advancing"});
   }
-  CHECK(invert_eta_star(lab, model, 0, 0.01).eta_star == Approx(0.005).epsilon(1e-3));
+  CHECK(invert_parameter(lab, model, 0, 0.01).value == Approx(0.005).epsilon(1e-3));
 }
 
 namespace {
@@ -148,15 +153,15 @@ TEST_CASE("Refinement: simulations where the surrogate is uncertain recover eta*
     const std::vector<FitNode> start{simulated_node(0), simulated_node(0.01)};
     // The two-node surrogate alone misses by far more than 1 %.
     const auto coarse = invert_surrogate(lab, start, "advancing");
-    CHECK(std::abs(coarse.eta_star - truth) > 0.1 * truth);
+    CHECK(std::abs(coarse.value - truth) > 0.1 * truth);
     g_simulations = 0;
     RefineOptions opt;
     opt.max_simulations = 8;
-    opt.eta_lo = 0;
-    opt.eta_hi = 0.01;
+    opt.value_lo = 0;
+    opt.value_hi = 0.01;
     const auto r = refine_inversion(lab, start, "advancing", simulate, opt);
     INFO("truth " << truth << ": " << r.steps.size() << " simulations, " << r.stop_reason);
-    CHECK(r.inv.eta_star == Approx(truth).epsilon(0.01));
+    CHECK(r.inv.value == Approx(truth).epsilon(0.01));
     CHECK(g_simulations == static_cast<int>(r.steps.size()));
     // Measured: 4 simulations each (the surrogate is smooth across nodes, so
     // each step lands close to the answer).
@@ -178,20 +183,20 @@ TEST_CASE("Refinement: a best eta* on the edge of the data extends the sweep", "
   CHECK(invert_surrogate(lab, start, "advancing").at_bound);
   RefineOptions opt;
   opt.max_simulations = 8;
-  opt.eta_lo = 0;
-  opt.eta_hi = 0.01;
+  opt.value_lo = 0;
+  opt.value_hi = 0.01;
   const auto r = refine_inversion(lab, start, "advancing", simulate, opt);
   INFO(r.stop_reason);
   REQUIRE(r.steps.size() >= 2);
   CHECK(r.steps[0].reason.find("outside the data") == 0);
-  CHECK(r.steps[0].eta_star == Approx(0.004));  // eta* at least doubles
-  CHECK(r.inv.eta_star == Approx(0.006).epsilon(0.01));
+  CHECK(r.steps[0].value == Approx(0.004));  // eta* at least doubles
+  CHECK(r.inv.value == Approx(0.006).epsilon(0.01));
   // Below the lowest simulated eta*, down to the allowed bound.
   const auto low =
       refine_inversion(truth_lab(0.0005), {simulated_node(0.002), simulated_node(0.004)},
                        "advancing", simulate, opt);
-  CHECK(low.steps[0].eta_star == Approx(0.0));
-  CHECK(low.inv.eta_star == Approx(0.0005).epsilon(0.01));
+  CHECK(low.steps[0].value == Approx(0.0));
+  CHECK(low.inv.value == Approx(0.0005).epsilon(0.01));
 }
 
 TEST_CASE("Refinement: an exact surrogate is confirmed by one simulation", "[inversion]") {
@@ -212,11 +217,11 @@ TEST_CASE("Refinement: an exact surrogate is confirmed by one simulation", "[inv
     return std::optional<FitNode>(node(e));
   };
   RefineOptions opt;
-  opt.eta_hi = 0.01;
+  opt.value_hi = 0.01;
   const auto r = refine_inversion(lab, {node(0), node(0.01)}, "advancing", sim, opt);
   CHECK(n == 1);
   CHECK_THAT(r.stop_reason, Catch::Contains("confirmed"));
-  CHECK(r.inv.eta_star == Approx(0.0042).epsilon(1e-3));
+  CHECK(r.inv.value == Approx(0.0042).epsilon(1e-3));
   CHECK(r.steps[0].simulated_misfit < 1e-6);
 }
 
@@ -225,7 +230,7 @@ TEST_CASE("Refinement: the cap, a failed simulation and bad bounds", "[inversion
   const auto lab = truth_lab(0.004);
   const std::vector<FitNode> start{simulated_node(0), simulated_node(0.01)};
   RefineOptions opt;
-  opt.eta_hi = 0.01;
+  opt.value_hi = 0.01;
   opt.max_simulations = 1;
   const auto capped = refine_inversion(lab, start, "advancing", simulate, opt);
   CHECK(capped.steps.size() == 1);
@@ -233,7 +238,7 @@ TEST_CASE("Refinement: the cap, a failed simulation and bad bounds", "[inversion
   opt.max_simulations = 0;
   const auto none = refine_inversion(lab, start, "advancing", simulate, opt);
   CHECK(none.steps.empty());
-  CHECK(none.inv.eta_star == Approx(invert_surrogate(lab, start, "advancing").eta_star));
+  CHECK(none.inv.value == Approx(invert_surrogate(lab, start, "advancing").value));
   opt.max_simulations = 4;
   const SimulateAt fails = [](double, std::string& err) {
     err = "run 3 unstable";
@@ -244,9 +249,9 @@ TEST_CASE("Refinement: the cap, a failed simulation and bad bounds", "[inversion
   CHECK(std::isnan(failed.steps[0].simulated_misfit));
   CHECK_THAT(failed.stop_reason, Catch::Contains("failed: run 3 unstable"));
   CHECK(failed.nodes.size() == 2);
-  opt.eta_hi = 0.005;  // does not contain the fitted 0.01
+  opt.value_hi = 0.005;  // does not contain the fitted 0.01
   CHECK_THROWS_WITH(refine_inversion(lab, start, "advancing", simulate, opt),
-                    Catch::Contains("must contain the fitted eta*"));
+                    Catch::Contains("must contain the fitted values"));
   CHECK_THROWS(refine_inversion(lab, {start[0]}, "advancing", simulate, opt));
 }
 
@@ -258,8 +263,8 @@ TEST_CASE("Surrogate: through three or more fits it is smooth, monotone and exac
   for (double e : {0.0, 0.002, 0.003, 0.009}) nodes.push_back(simulated_node(e));
   const double ca = 1e-2;
   for (const auto& n : nodes)
-    CHECK(surrogate_theta(nodes, ca, n.eta_star, "advancing") ==
-          Approx(truth_theta(ca, n.eta_star)).epsilon(1e-12));
+    CHECK(surrogate_theta(nodes, ca, n.value, "advancing") ==
+          Approx(truth_theta(ca, n.value)).epsilon(1e-12));
   // With B fixed, theta_d follows ln A alone, which rises from node to node:
   // the interpolation rises everywhere between (monotone, no overshoot).
   std::vector<FitNode> a_only = nodes;
@@ -284,4 +289,71 @@ TEST_CASE("Surrogate: through three or more fits it is smooth, monotone and exac
   const double e = 0.006, want = truth_theta(ca, e);
   CHECK(std::abs(surrogate_theta(nodes, ca, e, "advancing") - want) <
         std::abs(surrogate_theta(two, ca, e, "advancing") - want));
+}
+
+TEST_CASE("Surrogate: stored fits give nodes in zeta; a store mixing eta* and zeta is refused",
+          "[inversion]") {
+  using namespace dca::studies;
+  namespace fs = std::filesystem;
+  const fs::path db = fs::temp_directory_path() / "dca_test_inversion_zeta.db";
+  fs::remove(db);
+  dca::db::Store store(db.string());
+  auto put = [&](double eta_star, double zeta, double A) {
+    dca::db::ResultRecord r;
+    r.kind = "power_law";
+    r.result_json = nlohmann::json{
+        {"eta_star", eta_star},
+        {"zeta", zeta},
+        {"direction", "advancing"},
+        {"A", A},
+        {"B", 0.6},
+        {"theta_s", 69.5},
+        {"ca_lo", 1e-3},
+        {"ca_hi", 2e-2}}.dump();
+    store.store_fit(r);
+  };
+  put(0, 0, 1.0), put(0, 1.2, 3.0), put(0, 0.6, 2.0);
+  const auto z = surrogate_nodes(store, "advancing", std::nullopt, invert_param("zeta"));
+  REQUIRE(z.size() == 3);
+  CHECK(z[0].value == 0.0);  // sorted by zeta
+  CHECK(z[1].value == 0.6);
+  CHECK(z[1].A == 2.0);
+  CHECK(z[2].zeta == 1.2);
+  CHECK(z[2].ca_hi == 2e-2);
+  // The same fits seen as an eta* family differ in zeta: refused, not collapsed.
+  CHECK_THROWS_WITH(surrogate_nodes(store, "advancing", std::nullopt, invert_param("eta_star")),
+                    Catch::Contains("differ in zeta") && Catch::Contains("--study"));
+  put(0.003, 0.6, 2.5);
+  CHECK_THROWS_WITH(surrogate_nodes(store, "advancing", std::nullopt, invert_param("zeta")),
+                    Catch::Contains("differ in eta_star"));
+  CHECK_THROWS_WITH(invert_param("slip"), Catch::Contains("eta_star, slip_length, zeta"));
+
+  // Inverting the zeta family (by study) for a curve drawn from it at zeta = 0.9;
+  // a lab curve outside the fitted Ca range is refused.
+  store.database().exec("DELETE FROM fits;");
+  put(0, 0, 1.0), put(0, 0.6, 2.0), put(0, 1.2, 3.0);
+  const auto nodes = surrogate_nodes(store, "advancing", std::nullopt, invert_param("zeta"));
+  const fs::path csv = fs::temp_directory_path() / "dca_test_inversion_zeta.csv";
+  auto write_lab = [&](double ca0) {
+    std::ofstream o(csv);
+    o << "ca,theta_d\n";
+    for (int k = 0; k < 6; ++k) {
+      const double ca = ca0 * std::pow(10.0, k / 5.0);
+      const double th = surrogate_theta(nodes, ca, 0.9, "advancing");
+      o << ca << "," << (std::isfinite(th) ? th : 120.0) << "\n";
+    }
+  };
+  InversionRequest req;
+  req.target = csv.string();
+  req.param = "zeta";
+  write_lab(2e-3);
+  const auto out = invert_lab_curve(store, req);
+  CHECK(out.result["param"] == "zeta");
+  CHECK(out.result["zeta"].get<double>() == Approx(0.9).epsilon(1e-3));
+  CHECK(out.result["slip_length"].is_null());
+  CHECK(out.result["ca_coverage"]["extrapolated"] == false);
+  write_lab(0.1);  // Ca 0.1 .. 1, the fits 1e-3 .. 2e-2
+  CHECK_THROWS_WITH(invert_lab_curve(store, req),
+                    Catch::Contains("--target") && Catch::Contains("outside the fitted runs"));
+  fs::remove(db), fs::remove(csv);
 }

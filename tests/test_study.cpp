@@ -500,6 +500,10 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"resolution_slip", 12},
                                                               {"tube_slip", 32},
                                                               {"tube_friction", 12},
+                                                              {"tube_friction_sweep", 24},
+                                                              {"tube_pinning", 4},
+                                                              {"tube_friction_fig6", 6},
+                                                              {"tube_friction_selftest", 6},
                                                               {"resolution_tube", 4},
                                                               {"resolution_sessile", 3}};
   std::size_t files = 0;

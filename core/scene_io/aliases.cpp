@@ -8,6 +8,7 @@ const std::vector<Alias>& scene_aliases() {
       {"alpha2", "forces.pair_force.alpha2"},
       {"eta_star", "forces.interfacial_viscosity.eta_star"},
       {"slip_length", "forces.interfacial_viscosity.slip_length"},
+      {"zeta", "forces.contact_line_friction.zeta"},
       {"eta", "material.eta"},
       {"speed", "substrate.speed"},
       {"direction", "substrate.direction"},
