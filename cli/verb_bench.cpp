@@ -38,7 +38,8 @@ struct BenchOptions {
   double min_time = 0.3;  // seconds of steps per timing
   std::string precision = "double";
   int cells_per_radius = 2;
-  std::string out;  // JSON file with the machine and build beside the rows
+  std::string out;                // JSON file with the machine and build beside the rows
+  std::vector<std::string> sets;  // scene overrides (key.path=value), as dca run's --set
 };
 
 double median(std::vector<double> v) {
@@ -58,17 +59,20 @@ double resident_bytes() {
 // The scene at about `target` particles. The droplet is a square block of
 // side sqrt(N); the tube keeps its geometry and refines L0 by an integer
 // factor (N grows as its square), so its sizes are 7136 x k^2.
-Scene sized_scene(const std::string& which, double target) {
+Scene sized_scene(const std::string& which, double target, const std::vector<std::string>& sets) {
   const std::string dir = std::string(DCA_SOURCE_DIR) + "/scenes/";
   if (which == "droplet") {
-    Scene s = core::load_scene(dir + "free_droplet.json", {});
+    Scene s = core::load_scene(dir + "free_droplet.json", sets);
     const int side = std::max(4, static_cast<int>(std::lround(std::sqrt(target))));
     s.blocks.at(0).cells = {side, side, 1};
     return s;
   }
-  if (which == "tube") {
+  if (which == "tube" || which == "tube_friction") {
     // At rest for the whole benchmark: a step costs the same moving or not.
-    Scene s = core::load_scene(dir + "capillary_tube.json", {"substrate.settle=100"});
+    std::vector<std::string> over{"substrate.settle=100"};
+    over.insert(over.end(), sets.begin(), sets.end());
+    Scene s = core::load_scene(
+        dir + (which == "tube" ? "capillary_tube.json" : "capillary_tube_friction.json"), over);
     const double n0 = 7136;
     const int k = std::max(1, static_cast<int>(std::lround(std::sqrt(target / n0))));
     s.resolution.L0 /= k;
@@ -76,7 +80,8 @@ Scene sized_scene(const std::string& which, double target) {
       for (int d = 0; d < 2; ++d) b.cells[d] *= k;
     return s;
   }
-  throw std::invalid_argument("--scene: unknown '" + which + "'; allowed: droplet, tube, all");
+  throw std::invalid_argument("--scene: unknown '" + which +
+                              "'; allowed: droplet, tube, tube_friction, all");
 }
 
 // CPU model and count, from /proc/cpuinfo.
@@ -114,14 +119,14 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
   json rows = json::array();
   std::set<std::string> seen;
   if (!c.json_out)
-    std::printf("%-8s %9s %3s %7s %11s %11s %8s %8s | %s\n", "scene", "N", "thr", "nbrs",
+    std::printf("%-13s %9s %3s %7s %11s %11s %8s %8s | %s\n", "scene", "N", "thr", "nbrs",
                 "psteps/s", "pairs/s", "B/part", "RSS B/p",
-                "ms/step: neighbours density forces integration probes");
+                "ms/step: neighbours density forces integration probes contact_lines");
   for (const auto& which : scenes)
     for (double target : o.sizes) {
       // Two targets that round to the same scene (the tube's integer
       // refinement) are measured once.
-      const Scene base = sized_scene(which, target);
+      const Scene base = sized_scene(which, target, o.sets);
       if (!seen.insert(core::scene_to_json(base).dump()).second) continue;
       for (unsigned threads : o.threads) {
         Scene s = base;
@@ -140,7 +145,7 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
           if (!sim.step()) throw std::runtime_error("warm-up step failed: " + sim.failure_detail());
         const double warm = std::chrono::duration<double>(Clock::now() - t0).count() / 2;
         const int steps = std::max(1, static_cast<int>(std::ceil(o.min_time / warm)));
-        std::vector<double> per_step, nb, de, fo, in;
+        std::vector<double> per_step, nb, de, fo, in, cl;
         for (int r = 0; r < o.repeats; ++r) {
           sim.phase_times() = {};
           t0 = Clock::now();
@@ -150,6 +155,7 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
           const auto& pt = sim.phase_times();
           nb.push_back(pt.neighbours / steps), de.push_back(pt.density / steps);
           fo.push_back(pt.forces / steps), in.push_back(pt.integration / steps);
+          cl.push_back(pt.contact_lines / steps);
         }
         // One probe evaluation, spread over the scene's sampling cadence.
         t0 = Clock::now();
@@ -166,6 +172,7 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
         const double t_step = median(per_step);
         const double nbrs = sim.neighbours_mean();
         json row = {{"scene", which},
+                    {"set", o.sets},
                     {"particles", n},
                     {"threads", threads},
                     {"precision", o.precision},
@@ -183,13 +190,15 @@ int cmd_bench(const BenchOptions& o, const Common& c) {
                       {"density", median(de)},
                       {"forces", median(fo)},
                       {"integration", median(in)},
-                      {"probes", probe}}}};
+                      {"probes", probe},
+                      {"contact_lines", median(cl)}}}};
         rows.push_back(row);
         if (!c.json_out) {
-          std::printf("%-8s %9.0f %3u %7.1f %11.4g %11.4g %8.0f %8.0f | %.3g %.3g %.3g %.3g %.3g\n",
-                      which.c_str(), n, threads, nbrs, n / t_step, n * nbrs / t_step,
-                      static_cast<double>(sim.bytes()) / n, rss / n, 1e3 * median(nb),
-                      1e3 * median(de), 1e3 * median(fo), 1e3 * median(in), 1e3 * probe);
+          std::printf(
+              "%-13s %9.0f %3u %7.1f %11.4g %11.4g %8.0f %8.0f | %.3g %.3g %.3g %.3g %.3g %.3g\n",
+              which.c_str(), n, threads, nbrs, n / t_step, n * nbrs / t_step,
+              static_cast<double>(sim.bytes()) / n, rss / n, 1e3 * median(nb), 1e3 * median(de),
+              1e3 * median(fo), 1e3 * median(in), 1e3 * probe, 1e3 * median(cl));
           std::fflush(stdout);
         }
       }
@@ -213,7 +222,12 @@ Verb add_bench(CLI::App& app, Common& c) {
   auto o = std::make_shared<BenchOptions>();
   auto* bench = app.add_subcommand(
       "bench", "time whole steps of the engine (droplet, tube) over particle counts and threads");
-  bench->add_option("--scene", o->scene, "droplet, tube or all")->capture_default_str();
+  bench
+      ->add_option("--scene", o->scene,
+                   "droplet, tube (the paper's), tube_friction (the friction configuration's) or "
+                   "all (droplet and tube)")
+      ->capture_default_str();
+  bench->add_option("--set", o->sets, "scene override key.path=value (repeatable), as dca run's");
   bench->add_option("--sizes", o->sizes, "target particle counts")
       ->delimiter(',')
       ->capture_default_str();

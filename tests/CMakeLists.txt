@@ -20,6 +20,11 @@ add_test(NAME "CLI: dca bench --json gives rows with the documented keys"
                  --min-time 0.01 --json -q)
 set_tests_properties("CLI: dca bench --json gives rows with the documented keys" PROPERTIES
   PASS_REGULAR_EXPRESSION "\"bytes_per_particle\".*\"neighbours_mean\".*\"pair_evals_per_s\".*\"particle_steps_per_s\".*\"particles\".*\"scene\".*\"threads\"")
+add_test(NAME "CLI: dca bench prices the contact-line forces on the friction tube"
+         COMMAND dca bench --scene tube_friction --sizes 7000 --threads-list 1 --repeats 1
+                 --min-time 0.01 --set forces.contact_line_pinning.theta_r=65 --json -q)
+set_tests_properties("CLI: dca bench prices the contact-line forces on the friction tube" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"contact_lines\".*\"scene\": \"tube_friction\".*\"set\": .*theta_r=65")
 add_test(NAME "CLI: dca bench refuses an unknown precision"
          COMMAND dca bench --precision half -q)
 set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
