@@ -69,6 +69,27 @@ def eta_label(e):
     return "η* = 0 (without)" if e == 0 else f"η* = {e:g} Pa s"
 
 
+# The parameter a configuration's tube figures are drawn against: the paper's
+# interfacial viscosity η* (bao2018), or the contact-line friction ζ (the
+# friction configuration: a scene with forces.contact_line_friction).
+LEVERS = {"eta_star": ("η*", "the interfacial viscous force"),
+          "zeta": ("ζ", "contact-line friction")}
+
+
+def lever_sym(lever):
+    return LEVERS.get(lever, LEVERS["eta_star"])[0]
+
+
+def lever_label(lever, v):
+    sym = lever_sym(lever)
+    return f"{sym} = 0 (without)" if v == 0 else f"{sym} = {v:g} Pa s"
+
+
+def lever_of(pts):
+    """The lever of a set of tube points (one configuration after tube_points)."""
+    return pts[0]["lever_name"] if pts else "eta_star"
+
+
 def dir_of(run):
     d = dig(run["scene"], "substrate", "direction")
     return d if isinstance(d, str) else "unknown"

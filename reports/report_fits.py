@@ -12,8 +12,10 @@ from report_common import (
     PAPER_B_ETA,
     dig,
     errbar,
-    eta_label,
     fmt,
+    lever_label,
+    lever_of,
+    lever_sym,
     fnum,
     log_axes,
     ok,
@@ -33,12 +35,13 @@ from report_store import (
 def fig_normalised(ctx):
     store, data = ctx["store"], ctx["data"]
     pts, skip = tube_points(store)
-    fits, bad = latest_fits(store, runs={p["run"] for p in pts} if pts else None)
+    lever = lever_of(pts)
+    fits, bad = latest_fits(store, runs={p["run"] for p in pts} if pts else None, lever=lever)
     if not pts and not fits:
         raise NoData("no tube runs and no power_law fits: run "
                      f"`dca study studies/presets/fig6_fast.json --db {ctx['db']}` and "
                      f"`dca fit --db {ctx['db']} --study fig6_fast --form normalised`")
-    keys = sorted({(p["eta_star"], p["direction"]) for p in pts} | set(fits))
+    keys = sorted({(p["lever"], p["direction"]) for p in pts} | set(fits))
     etas = sorted({k[0] for k in keys})
     cmap = plt.get_cmap("viridis")
     colour = {e: cmap(i / max(1, len(etas) - 1) * 0.9) for i, e in enumerate(etas)}
@@ -46,7 +49,7 @@ def fig_normalised(ctx):
     rows, nonpos, drawn = [], 0, 0
     for e, d in keys:
         ts, src = theta_s_for(fits, pts, e, d)
-        g = [p for p in pts if p["eta_star"] == e and p["direction"] == d]
+        g = [p for p in pts if p["lever"] == e and p["direction"] == d]
         if g and math.isfinite(ts):
             cs = math.cos(math.radians(ts))
             xs = [abs(math.cos(math.radians(p["theta_d"])) - cs) / (1 + cs) for p in g]
@@ -54,7 +57,7 @@ def fig_normalised(ctx):
             nonpos += sum(v <= 0 for v in xs)
             drawn += len(c)
             ax.plot(c, [v for v in xs if v > 0], "o" if d == "advancing" else "s", color=colour[e],
-                    mfc=colour[e] if d == "advancing" else "none", label=f"{d}, {eta_label(e)}")
+                    mfc=colour[e] if d == "advancing" else "none", label=f"{d}, {lever_label(lever, e)}")
             rows += [[p["run"], d, e, p["ca"], p["theta_d"], ts, src, v] for p, v in zip(g, xs)]
         f = fits.get((e, d))
         if f:
@@ -97,8 +100,8 @@ def fig_normalised(ctx):
     log_axes(ax, "Ca (–)", "x = |cos θd − cos θs| / (1 + cos θs) (–)", logy=True)
     ax.legend(fontsize=6.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     ax.set_title("Normalised angle against Ca, with the empirical correlations (Fig. 11)")
-    tabs = [("Points", ["run", "direction", "η* (Pa s)", "Ca (–)", "θd (deg)", "θs (deg)",
-                        "θs from", "x (–)"], rows), fits_table(list(fits.values()))]
+    tabs = [("Points", ["run", "direction", f"{lever_sym(lever)} (Pa s)", "Ca (–)", "θd (deg)",
+                        "θs (deg)", "θs from", "x (–)"], rows), fits_table(list(fits.values()), lever)]
     if isinstance(corr, dict) and isinstance(corr.get("ca"), list):
         cols = [k for k in ("jiang_x", "bracke_x", "seebergh_berg_x", "cox_voinov_x")
                 if isinstance(corr.get(k), list)]
@@ -114,7 +117,9 @@ def fig_normalised(ctx):
 def fig_A_B_eta(ctx):
     store = ctx["store"]
     pts, _ = tube_points(store)
-    fits, bad = latest_fits(store, with_form=True, runs={p["run"] for p in pts} if pts else None)
+    lever = lever_of(pts)
+    fits, bad = latest_fits(store, with_form=True, runs={p["run"] for p in pts} if pts else None,
+                            lever=lever)
     if not fits:
         raise NoData("no power_law fits in the store" + (
             f" (fits #{', #'.join(map(str, bad))} lack finite A, B, θs)" if bad else "") +
@@ -140,7 +145,7 @@ def fig_A_B_eta(ctx):
         aA.errorbar(e, A, yerr=[lo, np.where(np.isfinite(sA), sA, 0)], fmt=style,
                     color=c, capsize=2, label=lab, mfc=c if d == "advancing" else "none")
         errbar(aB, e, B, sB, fmt=style, color=c, mfc=c if d == "advancing" else "none")
-    for d, b in PAPER_B.items():
+    for d, b in (PAPER_B.items() if lever == "eta_star" else ()):  # the paper's B: at eta*
         aB.plot([PAPER_B_ETA], [b], "*", ms=12, color="r" if d == "advancing" else "m",
                 label=f"paper B, {d} ({b})")
     allA = [fnum(f["res"]["A"]) for f in fits.values()]
@@ -148,17 +153,19 @@ def fig_A_B_eta(ctx):
         aA.set_yscale("log")
         plain_log(aA.yaxis)
     for ax, name in ((aA, "A (–)"), (aB, "B (–)")):
-        ax.set_xlabel("η* (Pa s)")
+        ax.set_xlabel(f"{lever_sym(lever)} (Pa s)")
         ax.set_ylabel(name)
         ax.grid(alpha=0.25, which="both")
     fig.legend(fontsize=7, loc="lower center", ncol=4)
     aA.set_title("A of |cos θd − cos θs| = A·Ca^B")
     aB.set_title("B")
-    fig.suptitle("Power-law coefficients against η* (Fig. 12): latest fit per η*, direction, form, space")
+    sym = lever_sym(lever)
+    fig.suptitle(f"Power-law coefficients against {sym} (Fig. 12): latest fit per {sym}, direction, "
+                 "form, space")
     note = f"{len(fits)} fits in {len(series)} series"
     if bad:
         note += f"; fits #{', #'.join(map(str, bad))} skipped (missing or non-finite A, B, θs)"
-    return {"fig": fig, "caption": note + ".", "tables": [fits_table(list(fits.values()))],
+    return {"fig": fig, "caption": note + ".", "tables": [fits_table(list(fits.values()), lever)],
             "prov": store.provenance([r for f in fits.values() for r in f["run_ids"]],
                                      [f["res"].get("study") for f in fits.values()])}
 

@@ -6,7 +6,8 @@ import urllib.parse
 
 import numpy as np
 
-from report_common import DIRECTIONS, FAILED, dig, dir_of, eta_key, fnum, jload, ok, probe_of
+from report_common import (DIRECTIONS, FAILED, dig, dir_of, eta_key, fnum, jload, lever_of, lever_sym,
+                           ok, probe_of)
 
 
 # ----------------------------------------------------------------------------- the store
@@ -137,8 +138,14 @@ def tube_points(store):
         es = s.get("eta_star")
         if not ok(es):
             es = dig(r["scene"], "forces", "interfacial_viscosity", "eta_star")
+        es = eta_key(es) if ok(es) else 0.0
+        friction = dig(r["scene"], "forces", "contact_line_friction")
+        z = dig(friction, "zeta") if isinstance(friction, dict) else None
+        z = eta_key(z) if ok(z) else 0.0
+        lever = "zeta" if isinstance(friction, dict) else "eta_star"
         pts.append({"run": r["id"], "ca": ca, "theta_d": td, "err": fnum(s.get("theta_d_stderr")),
-                    "eta_star": eta_key(es) if ok(es) else 0.0, "direction": dir_of(r),
+                    "eta_star": es, "zeta": z, "lever_name": lever,
+                    "lever": z if lever == "zeta" else es, "direction": dir_of(r),
                     "eta": eta_key(dig(r["scene"], "material", "eta")), "speed": fnum(
                         s.get("substrate_speed")),
                     "wetting": wetting_of(r), "bulk": bulk_of(r)})
@@ -148,7 +155,9 @@ def tube_points(store):
     # (fig13_laminar*.json), so their θd(Ca) are different curves.
     pts = keep_largest_group(pts, "wetting", skip)
     pts = keep_largest_group(pts, "bulk", skip)
-    pts.sort(key=lambda p: (p["eta_star"], p["direction"], p["ca"], p["run"]))
+    # One configuration: the paper's (drawn against η*) or the friction one (against ζ).
+    pts = keep_largest_group(pts, "lever_name", skip)
+    pts.sort(key=lambda p: (p["lever"], p["direction"], p["ca"], p["run"]))
     return pts, skip
 
 
@@ -195,6 +204,11 @@ def skipped_note(skip):
         a1, a2 = skip["wetting_kept"]
         parts.append(f"{skip['wetting']} tube run(s) at another α1/α2 left out (shown: α1 = {a1} J, "
                      f"α2 = {a2} J, the pair with the most runs)")
+    if skip.get("lever_name"):
+        kept = "the friction configuration (against ζ)" if skip["lever_name_kept"] == "zeta" else \
+            "the paper's configuration (against η*)"
+        parts.append(f"{skip['lever_name']} tube run(s) of the other configuration left out (shown: "
+                     f"{kept}, the one with the most runs)")
     if skip.get("bulk"):
         parts.append(f"{skip['bulk']} tube run(s) with another bulk viscosity left out (shown: "
                      f"{skip['bulk_kept']}, the model with the most runs)")
@@ -207,8 +221,9 @@ def usable_fit(f):
         r.get("direction") in DIRECTIONS
 
 
-def latest_fits(store, with_form=False, runs=None):
-    """Latest usable power_law fit per (eta*, direction[, form, space]): later rows supersede.
+def latest_fits(store, with_form=False, runs=None, lever="eta_star"):
+    """Latest usable power_law fit per (lever, direction[, form, space]): later rows supersede;
+    the lever is eta_star or zeta (report_common.LEVERS).
     With runs (the run ids a figure shows), only fits of those runs: a fit of runs at another
     wettability would draw its curve, and lend its θs, to points it never saw."""
     best, bad = {}, []
@@ -219,7 +234,7 @@ def latest_fits(store, with_form=False, runs=None):
         if runs is not None and not runs.intersection(f["run_ids"]):
             continue
         r = f["res"]
-        k = (eta_key(r["eta_star"]), r["direction"])
+        k = (eta_key(r.get(lever, 0.0)), r["direction"])
         if with_form:
             k += (str(r.get("form", "plain")), str(r.get("space", "linear")))
         best[k] = f
@@ -258,7 +273,7 @@ def theta_s_for(fits, pts, e, d):
     f = fits.get((e, d))
     if f:
         return fnum(f["res"]["theta_s"]), f"fit #{f['id']}"
-    g = [p for p in pts if p["eta_star"] == e and p["direction"] == d]
+    g = [p for p in pts if p["lever"] == e and p["direction"] == d]
     if not g:
         return math.nan, "none"
     slow = min(g, key=lambda p: p["ca"])
@@ -266,19 +281,20 @@ def theta_s_for(fits, pts, e, d):
 
 
 def point_table(pts):
-    return ("Runs", ["run", "direction", "η* (Pa s)", "η (Pa s)", "speed (m/s)", "Ca (–)",
+    sym = lever_sym(lever_of(pts))
+    return ("Runs", ["run", "direction", f"{sym} (Pa s)", "η (Pa s)", "speed (m/s)", "Ca (–)",
                      "θd (deg)", "± stderr (deg)"],
-            [[p["run"], p["direction"], p["eta_star"], p["eta"], p["speed"], p["ca"],
+            [[p["run"], p["direction"], p["lever"], p["eta"], p["speed"], p["ca"],
               p["theta_d"], p["err"]] for p in pts])
 
 
-def fits_table(fits):
+def fits_table(fits, lever="eta_star"):
     rows = []
     for f in fits:
         r = f["res"]
-        rows.append([f["id"], r.get("eta_star"), r.get("direction"), r.get("form"), r.get("space"),
+        rows.append([f["id"], r.get(lever), r.get("direction"), r.get("form"), r.get("space"),
                      r.get("A"), r.get("A_stderr"), r.get("B"), r.get("B_stderr"), r.get("cor"),
                      r.get("theta_s"), r.get("n"), r.get("study")])
     return ("Power-law fits (fits, kind power_law)",
-            ["fit id", "η* (Pa s)", "direction", "form", "space", "A", "± A", "B", "± B", "COR",
+            ["fit id", f"{lever_sym(lever)} (Pa s)", "direction", "form", "space", "A", "± A", "B", "± B", "COR",
              "θs (deg)", "n", "study"], rows)

@@ -504,6 +504,7 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"tube_pinning", 4},
                                                               {"tube_friction_fig6", 6},
                                                               {"tube_friction_selftest", 6},
+                                                              {"tube_friction_fig8_12", 30},
                                                               {"resolution_tube", 4},
                                                               {"resolution_sessile", 3}};
   std::size_t files = 0;
