@@ -30,4 +30,35 @@ InversionResult invert_parameter(const std::vector<LabPoint>& lab, const CurveMo
 // The misfit of a model at one value (what the optimiser minimises).
 double curve_misfit(const std::vector<LabPoint>& lab, const CurveModel& model, double x);
 
+// Several parameters at once, and lab points of both directions: theta_d
+// (degrees) the model predicts for a lab point (its Ca and direction) at the
+// parameters x; NaN where it cannot.
+using PointModel = std::function<double(const LabPoint& p, const std::vector<double>& x)>;
+
+struct MultiInversionResult {
+  std::vector<double> value, lo, hi;  // per parameter; lo, hi: its profile interval
+  std::vector<bool> at_bound;         // the best value sits on a bound of its search
+  double misfit = 0;
+  int evaluations = 0;
+  std::string method =
+      "DIRECT-L (global) then BOBYQA (local), NLopt; intervals from the profile misfit (the "
+      "other parameters re-optimised, BOBYQA)";
+};
+
+// The same procedure in the box [lo, hi]: each parameter's interval is where
+// its profile (the misfit minimised over the others) rises by one in chi^2
+// units, scaled by the reduced chi^2 with n - d degrees of freedom when the
+// file gives no sigmas. Throws std::invalid_argument for an empty curve, bad
+// bounds, or no more points than parameters.
+MultiInversionResult invert_parameters(const std::vector<LabPoint>& lab, const PointModel& model,
+                                       const std::vector<double>& lo,
+                                       const std::vector<double>& hi);
+double points_misfit(const std::vector<LabPoint>& lab, const PointModel& model,
+                     const std::vector<double>& x);
+// The profile: the misfit with x[k] held and the other parameters minimised
+// in the box from x (BOBYQA), as the intervals use it.
+double profile_misfit(const std::vector<LabPoint>& lab, const PointModel& model,
+                      const std::vector<double>& lo, const std::vector<double>& hi,
+                      std::vector<double> x, std::size_t k);
+
 }  // namespace dca::calibration

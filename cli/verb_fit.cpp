@@ -63,10 +63,20 @@ int cmd_fit(const FitArgs& a, const Common& c) {
                 f.direction.c_str(), f.skipped_failed.size(), ids.empty() ? "" : " (", ids.c_str(),
                 ids.empty() ? "" : ")", f.skipped_unmeasured.size());
   };
+  // The group's other levers (slip length, pinning window), after its theta_s source.
+  auto levers = [](const studies::TubeFit& f) {
+    std::string s;
+    for (const auto& [k, v] : f.levers) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "; %s %g", k.c_str(), v);
+      s += buf;
+    }
+    return s;
+  };
   for (const auto& f : fits) {
     if (!f.error.empty()) {
-      std::printf("%9.4g %7.3g %-10s %8.2f  not fitted: %s\n", f.eta_star, f.zeta,
-                  f.direction.c_str(), f.theta_s, f.error.c_str());
+      std::printf("%9.4g %7.3g %-10s %8.2f  not fitted: %s%s\n", f.eta_star, f.zeta,
+                  f.direction.c_str(), f.theta_s, f.error.c_str(), levers(f).c_str());
       left_out(f);
       continue;
     }
@@ -74,9 +84,9 @@ int cmd_fit(const FitArgs& a, const Common& c) {
     char paper[16] = "-";
     if (f.paper_B) std::snprintf(paper, sizeof paper, "%.3f", *f.paper_B);
     std::printf(
-        "%9.4g %7.3g %-10s %8.2f %10.4g %10.2g %8.3f %7.3f %7.3f %4zu %8.2g-%-8.2g %8s  %s\n",
+        "%9.4g %7.3g %-10s %8.2f %10.4g %10.2g %8.3f %7.3f %7.3f %4zu %8.2g-%-8.2g %8s  %s%s\n",
         f.eta_star, f.zeta, f.direction.c_str(), f.theta_s, p.A, p.A_stderr, p.B, p.B_stderr, p.cor,
-        p.n, p.ca_lo, p.ca_hi, paper, f.theta_s_source.c_str());
+        p.n, p.ca_lo, p.ca_hi, paper, f.theta_s_source.c_str(), levers(f).c_str());
     left_out(f);
   }
   std::printf("fits stored in %s (table fits)\n", a.db.c_str());
@@ -89,8 +99,8 @@ Verb add_fit(CLI::App& app, Common& c) {
   auto a = std::make_shared<FitArgs>();
   auto* fit = app.add_subcommand(
       "fit",
-      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta*, zeta and "
-      "direction");
+      "fit |cos theta_d - cos theta_s| = A Ca^B to the stored tube runs, per eta*, zeta, slip "
+      "length, pinning window and direction");
   fit->add_option("--db", a->db, "SQLite store")->required();
   fit->add_option("--study", a->study, "only this study's runs (by name; default: all tube runs)");
   fit->add_option("--eta-star", a->eta_star, "only runs at this eta* (Pa s)");

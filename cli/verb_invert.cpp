@@ -1,11 +1,14 @@
 // dca invert: the eta* (or slip length), or the contact-line friction zeta,
 // whose predicted theta_d(Ca) best matches a lab curve (studies/inversion_study.hpp: the surrogate
 // of the store's power-law fits, refinement and verification sweeps run as studies).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli/study_display.hpp"
 #include "cli/verbs.hpp"
@@ -22,12 +25,29 @@ struct InvertArgs {
   std::string db, param = "eta_star";
 };
 
+// --param: one lever or several, comma-separated.
+std::vector<std::string> split_params(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  while (at <= s.size()) {
+    const std::size_t end = std::min(s.find(',', at), s.size());
+    out.push_back(s.substr(at, end - at));
+    at = end + 1;
+  }
+  for (const auto& p : out)
+    if (p != "eta_star" && p != "slip_length" && p != "zeta" && p != "theta_r" && p != "theta_a")
+      throw std::invalid_argument("--param: '" + p +
+                                  "'; allowed eta_star, slip_length, zeta, theta_r, theta_a "
+                                  "(several comma-separated)");
+  return out;
+}
+
 void check_flags(const InvertArgs& a) {
   const auto& r = a.req;
-  if (a.param != "eta_star" && a.param != "slip_length" && a.param != "zeta")
-    throw std::invalid_argument("--param: '" + a.param + "'; allowed eta_star, slip_length, zeta");
-  if (r.direction != "advancing" && r.direction != "receding")
-    throw std::invalid_argument("--direction: '" + r.direction + "'; allowed advancing, receding");
+  split_params(a.param);
+  if (r.direction != "advancing" && r.direction != "receding" && r.direction != "both")
+    throw std::invalid_argument("--direction: '" + r.direction +
+                                "'; allowed advancing, receding, both");
   if (r.refine > 0 && r.verify.empty())
     throw std::invalid_argument(
         "--refine: needs --verify SPEC, the sweep over Ca that each new value is simulated with");
@@ -56,7 +76,7 @@ void print_inversion(const InvertArgs& a, const studies::InversionOutcome& o) {
   const auto& ref = o.refined;
   const auto& inv = ref.inv;
   const auto& n0 = ref.nodes.front();
-  const auto P = studies::invert_param(a.req.param);
+  const auto P = studies::invert_param(j["param"].get<std::string>());
   const char* L = P.label.c_str();
   std::printf("inversion of %s (%zu %s points) against %zu fits, %s in [%g, %g] Pa s\n",
               a.req.target.c_str(), o.lab_points, a.req.direction.c_str(), ref.nodes.size(), L,
@@ -95,14 +115,72 @@ void print_inversion(const InvertArgs& a, const studies::InversionOutcome& o) {
               inv.method.c_str(), j["simulations"].get<int>(), j["wall_s"].get<double>());
 }
 
+// Several levers, or both directions: what the grid procedure stored.
+void print_grid_inversion(const InvertArgs& a, const studies::InversionOutcome& o) {
+  const json& j = o.result;
+  std::string dirs;
+  for (const auto& d : j["directions"])
+    dirs += (dirs.empty() ? "" : " and ") + d.get<std::string>();
+  std::printf("inversion of %s (%zu %s points) against %zu fits on a grid over %s\n",
+              a.req.target.c_str(), o.lab_points, dirs.c_str(), j["surrogate"]["fits"].size(),
+              j["param"].get<std::string>().c_str());
+  for (const auto& p : j["params"]) {
+    const std::string n = p.get<std::string>();
+    const auto& ax = j["surrogate"]["axes"][n];
+    std::printf("%-11s = %.5g %s   interval [%.4g, %.4g]   (fitted %g .. %g)%s\n", n.c_str(),
+                j["values"][n].get<double>(), j["units"][n].get<std::string>().c_str(),
+                j["interval"][n][0].get<double>(), j["interval"][n][1].get<double>(),
+                ax.front().get<double>(), ax.back().get<double>(),
+                j["at_bound_params"][n].get<bool>() ? "   (at a bound of the fitted values: widen "
+                                                      "the sweep)"
+                                                    : "");
+  }
+  std::string held;
+  for (const auto& [k, v] : j["held"].items()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%s = %g", held.empty() ? "" : ", ", k.c_str(),
+                  v.get<double>());
+    held += buf;
+  }
+  if (!held.empty()) std::printf("held        : %s (the fits')\n", held.c_str());
+  std::printf("misfit      = %.4g %s (surrogate)\n", j["misfit"].get<double>(),
+              j["misfit_units"].get<std::string>().c_str());
+  for (const auto& [d, c] : j["ca_coverage"].items())
+    if (c.value("extrapolated", false))
+      std::printf(
+          "note: the %s lab Ca [%.3g, %.3g] reaches beyond the fitted runs' [%.3g, %.3g]: "
+          "the power laws are extrapolated there\n",
+          d.c_str(), c["lab"][0].get<double>(), c["lab"][1].get<double>(),
+          c["fits"][0].get<double>(), c["fits"][1].get<double>());
+  if (j.contains("verification")) {
+    for (const auto& v : j["verification"]["sweeps"])
+      if (v["misfit"].is_number())
+        std::printf("verification: %s, %d run(s) ran, misfit %.4g (%s points)\n",
+                    v["study"].get<std::string>().c_str(), v["ran"].get<int>(),
+                    v["misfit"].get<double>(), v["direction"].get<std::string>().c_str());
+      else
+        std::printf("verification: %s: %s\n", v["study"].get<std::string>().c_str(),
+                    v["error"].get<std::string>().c_str());
+    if (j["verification"]["misfit"].is_number())
+      std::printf("verification misfit, all points: %.4g (surrogate %.4g)\n",
+                  j["verification"]["misfit"].get<double>(), j["misfit"].get<double>());
+  }
+  std::printf("%d model evaluations (%s), %d simulation(s), %.1f s\n", j["evaluations"].get<int>(),
+              j["method"].get<std::string>().c_str(), j["simulations"].get<int>(),
+              j["wall_s"].get<double>());
+}
+
 int cmd_invert(InvertArgs a, const Common& c) {
   check_flags(a);
   a.req.threads = static_cast<int>(c.threads);
-  a.req.param = a.param == "zeta" ? "zeta" : "eta_star";  // slip_length: eta* through Eq. 18
+  a.req.params = split_params(a.param);
+  a.req.param = a.req.params.front();
   db::Store store(a.db);
   const auto out = studies::invert_lab_curve(store, a.req, sweep_display(a, c));
   if (c.json_out)
     std::cout << out.result.dump(2) << "\n";
+  else if (out.grid)
+    print_grid_inversion(a, out);
   else
     print_inversion(a, out);
   return 0;
@@ -115,17 +193,21 @@ Verb add_invert(CLI::App& app, Common& c) {
   auto& r = a->req;
   auto* inv = app.add_subcommand(
       "invert",
-      "find the eta* (or slip length), or the contact-line friction zeta, whose theta_d(Ca) best "
-      "matches a lab curve");
+      "find the eta* (or slip length), the contact-line friction zeta, or several levers at once, "
+      "whose theta_d(Ca) best matches a lab curve (advancing, receding or both)");
   inv->add_option("--target", r.target, "lab CSV: ca (or speed), theta_d, [direction], [sigma]")
       ->required();
   inv->add_option("--db", a->db, "SQLite store holding power-law fits (dca fit)")->required();
   inv->add_option("--study", r.study, "use only the fits of this study");
   inv->add_option("--param", a->param,
-                  "eta_star, slip_length (eta* reported through Eq. 18) or zeta (Pa s, "
-                  "forces.contact_line_friction)")
+                  "the lever(s), comma-separated: eta_star, zeta (Pa s, "
+                  "forces.contact_line_friction), slip_length (a Navier wall's where the fits "
+                  "record one, else the paper's through eta* and Eq. 18), theta_r, theta_a "
+                  "(forces.contact_line_pinning, deg)")
       ->capture_default_str();
-  inv->add_option("--direction", r.direction, "advancing or receding")->capture_default_str();
+  inv->add_option("--direction", r.direction,
+                  "advancing, receding, or both (the lab file's direction column, fitted together)")
+      ->capture_default_str();
   inv->add_option("--eta", r.eta, "viscosity for a speed column, Pa s");
   inv->add_option("--gamma", r.gamma, "surface tension for a speed column, N/m");
   inv->add_option("--verify", r.verify,

@@ -215,6 +215,8 @@ def fig_inversion(ctx):
                      "after `dca fit`")
     f = rows[-1]
     r = f["res"]
+    if isinstance(r.get("params"), list) and isinstance(r.get("curves"), dict):
+        return fig_inversion_grid(store, f, r)
     # The inverted parameter names the keys: eta_star (the paper's) or zeta (contact-line friction).
     key = r.get("param", "eta_star")
     sym = "ζ" if key == "zeta" else "η*"
@@ -304,5 +306,75 @@ def fig_inversion(ctx):
              [[s.get(key), s.get("reason"), s.get("predicted_misfit"), s.get("simulated_misfit"),
                s.get("best_after"), s.get("misfit_after")] for s in steps]),
             ("Misfit profile", [f"{sym} (Pa s)", "misfit"], [[a, b] for a, b in zip(pe.tolist(), pm.tolist())])]
+    return {"fig": fig, "caption": cap, "tables": tabs,
+            "prov": store.provenance(f["run_ids"], [r.get("study")])}
+
+
+GRID_SYMS = {"eta_star": "η*", "zeta": "ζ", "slip_length": "slip length", "theta_r": "θr", "theta_a": "θa"}
+
+
+def fig_inversion_grid(store, f, r):
+    """Several levers or both directions (dca invert --param a,b / --direction both)."""
+    params = [p for p in r["params"] if isinstance(p, str)]
+    units = r.get("units") or {}
+    lab = [p for p in r.get("lab") or [] if isinstance(p, dict) and ok(p.get("ca"), p.get("theta_d"))]
+    if not lab or not params:
+        raise ValueError(f"inversion #{f['id']}: needs 'lab' points and 'params'")
+    fig, axes = plt.subplots(1, 1 + len(params), figsize=(5 + 3.6 * len(params), 4.2))
+    a0 = axes[0]
+    colours = {"advancing": "tab:red", "receding": "tab:blue"}
+    for d in DIRECTIONS:
+        pts = [p for p in lab if p.get("direction") == d]
+        if pts:
+            sig = np.array([fnum(p.get("sigma")) for p in pts])
+            errbar(a0, [p["ca"] for p in pts], [p["theta_d"] for p in pts], np.where(sig > 0, sig, 0),
+                   fmt="o", color=colours[d], label=f"lab, {d}")
+        cv = (r.get("curves") or {}).get(d) or {}
+        cc = np.array([fnum(v) for v in cv.get("ca") or []])
+        ct = np.array([fnum(v) for v in cv.get("theta_d") or []])
+        if len(cc) and len(cc) == len(ct):
+            a0.plot(cc, ct, "-", color=colours[d], label=f"surrogate, {d}")
+    log_axes(a0, "Ca (–)", "θd (deg)")
+    a0.legend(fontsize=7)
+    a0.set_title(f"lab curve{'s' if len(r.get('directions') or []) > 1 else ''} and fitted model")
+    vals, iv = r.get("values") or {}, r.get("interval") or {}
+    ver = r.get("verification") if isinstance(r.get("verification"), dict) else None
+    for ax, p in zip(axes[1:], params):
+        sym, unit = GRID_SYMS.get(p, p), units.get(p, "")
+        prof = (r.get("profiles") or {}).get(p) or {}
+        px = np.array([fnum(v) for v in prof.get("x") or []])
+        pm = np.array([fnum(v) for v in prof.get("misfit") or []])
+        if len(px) and len(px) == len(pm):
+            ax.plot(px, pm, "-", color="tab:blue", label="profile misfit")
+        lim = iv.get(p)
+        if isinstance(lim, list) and len(lim) == 2 and ok(lim[0], lim[1]):
+            ax.axvspan(lim[0], lim[1], color="tab:orange", alpha=0.2,
+                       label=f"interval [{fmt(fnum(lim[0]))}, {fmt(fnum(lim[1]))}] {unit}")
+        if ok(vals.get(p), r.get("misfit")):
+            ax.plot([vals[p]], [r["misfit"]], "r*", ms=12, label=f"best {sym} = {fmt(fnum(vals[p]))} {unit}")
+        if ver and ok(ver.get("misfit"), (ver.get("values") or {}).get(p)):
+            ax.plot([ver["values"][p]], [ver["misfit"]], "gD", label="verification (simulated)")
+        ax.set_xlabel(f"{sym} ({unit})")
+        ax.set_ylabel(f"misfit, {r.get('misfit_units', 'units unknown')}")
+        ax.grid(alpha=0.25)
+        ax.legend(fontsize=7)
+        ax.set_title(f"profile over {sym} (others re-optimised)")
+    names = ", ".join(GRID_SYMS.get(p, p) for p in params)
+    fig.suptitle(f"Inversion #{f['id']}: the {names} that best match a lab curve")
+    bounds = [GRID_SYMS.get(p, p) for p, b in (r.get("at_bound_params") or {}).items() if b]
+    best = "; ".join(f"{GRID_SYMS.get(p, p)} = {fmt(fnum(vals.get(p)))} {units.get(p, '')}" for p in params)
+    held = ", ".join(f"{k} = {fmt(fnum(v))}" for k, v in (r.get("held") or {}).items())
+    cap = (f"Target {r.get('target', '?')}, {' and '.join(r.get('directions') or [])}; best {best}"
+           f"{' (at a bound of the fitted values: ' + ', '.join(bounds) + ')' if bounds else ''}; misfit "
+           f"{fmt(fnum(r.get('misfit')))} {r.get('misfit_units', '')}; held {held or '–'}; "
+           + (f"verification misfit {fmt(fnum(ver.get('misfit')))}." if ver else "no verification stored."))
+    tabs = [("Lab points", ["Ca (–)", "θd (deg)", "σ (deg)", "direction"],
+             [[p.get("ca"), p.get("theta_d"), p.get("sigma"), p.get("direction")] for p in lab]),
+            ("Best values", ["lever", "value", "interval", "unit", "at a bound"],
+             [[p, vals.get(p), iv.get(p), units.get(p), (r.get("at_bound_params") or {}).get(p)] for p in params]),
+            ("Surrogate fits", ["fit id", "direction"] + params + ["A", "B", "θs (deg)", "study"],
+             [[s.get("fit_id"), s.get("direction")] + [s.get(p) for p in params]
+              + [s.get("A"), s.get("B"), s.get("theta_s"), s.get("study")]
+              for s in dig(r, "surrogate", "fits") or [] if isinstance(s, dict)])]
     return {"fig": fig, "caption": cap, "tables": tabs,
             "prov": store.provenance(f["run_ids"], [r.get("study")])}

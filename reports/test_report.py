@@ -382,6 +382,45 @@ class ReportTest(unittest.TestCase):
             self.assertEqual(sha(out / "figures" / f"{name}.svg"), sha(out2 / "figures" / f"{name}.svg"),
                              name)
 
+    def test_grid_inversion(self):
+        """A two-lever, two-direction inversion (dca invert --param zeta,slip_length --direction both)."""
+        db, out = self.tmp / "grid.db", self.tmp / "out_grid"
+        dca("study", TINY, "--db", db, "-q")
+        fill_full_store(db)
+        f = Faker(db)
+        f.n = 1000  # past fill_full_store's run hashes
+        sweep = f.study("fake_grid")
+        rid = f.run({"name": "capillary_tube_friction", "probes": {"tube": {}}, "material": {"eta": 0.04},
+                     "substrate": {"direction": "advancing", "speed": 0.02}},
+                    {"theta_d": 80.0, "theta_d_stderr": 0.3, "ca": 0.003})
+        f.link(sweep, rid, {"zeta": 0.6})
+        ca = list(np.logspace(-3, -1.7, 6))
+        xs = list(np.linspace(0, 1.2, 41))
+        f.row("fits", sweep, "inversion",
+              {"target": "lab_both.csv", "param": "zeta+slip_length", "params": ["zeta", "slip_length"],
+               "units": {"zeta": "Pa s", "slip_length": "m"}, "values": {"zeta": 0.9, "slip_length": 3e-5},
+               "interval": {"zeta": [0.85, 0.95], "slip_length": [2e-5, 4e-5]}, "at_bound": False,
+               "at_bound_params": {"zeta": False, "slip_length": False}, "misfit": 0.8,
+               "misfit_units": "chi^2 / n (lab sigmas)", "directions": ["advancing", "receding"],
+               "held": {"eta_star": 0.0}, "lab": [{"ca": c, "theta_d": 75 + 100 * c, "sigma": 0.5,
+                                                   "direction": d} for d in ("advancing", "receding") for c in ca],
+               "curves": {d: {"ca": ca, "theta_d": [75 + 100 * c for c in ca]} for d in ("advancing", "receding")},
+               "profiles": {"zeta": {"x": xs, "misfit": [0.8 + (x - 0.9) ** 2 for x in xs]},
+                            "slip_length": {"x": [x * 5e-5 / 1.2 for x in xs], "misfit": [0.8] * 41}},
+               "verification": {"misfit": 0.9, "values": {"zeta": 0.9, "slip_length": 3e-5}, "sweeps": []},
+               "surrogate": {"fits": [{"fit_id": 1, "direction": "advancing", "zeta": 0.6,
+                                       "slip_length": 0.0, "A": 1.0, "B": 0.6, "theta_s": 70.0}]}},
+              [rid])
+        f.close()
+        r = run_report(db, out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        entries = self.check_status(out, None)
+        self.assertEqual(entries["inversion"]["status"], "ok", entries["inversion"]["message"])
+        page = (out / "index.html").read_text()
+        section = page.split("<section id='inversion'>", 1)[1].split("</section>", 1)[0]
+        self.assertIn("slip_length", section)
+        self.assertIn("receding", section)
+
     def test_bad_inputs(self):
         missing = self.tmp / "does_not_exist.db"
         r = run_report(missing, self.tmp / "out_missing")

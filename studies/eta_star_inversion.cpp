@@ -1,5 +1,6 @@
 #include "studies/eta_star_inversion.hpp"
 
+#include "calibration/pchip.hpp"
 #include "core/scene_io/aliases.hpp"
 
 #include <nlohmann/json.hpp>
@@ -39,44 +40,72 @@ InvertParam invert_param(const std::string& name) {
   throw std::invalid_argument("--param: '" + name + "'; allowed eta_star, slip_length, zeta");
 }
 
+std::optional<std::string> differing_lever(const FitNode& a, const FitNode& b,
+                                           const std::vector<std::string>& except) {
+  auto skip = [&](const std::string& k) {
+    return std::find(except.begin(), except.end(), k) != except.end();
+  };
+  for (const char* k : kFitLevers) {
+    if (skip(k)) continue;
+    const auto ia = a.levers.find(k), ib = b.levers.find(k);
+    if ((ia == a.levers.end()) != (ib == b.levers.end())) return k;
+    if (ia != a.levers.end() &&
+        std::abs(ia->second - ib->second) > 1e-12 * std::max(1.0, std::abs(ia->second)))
+      return k;
+  }
+  return std::nullopt;
+}
+
+std::optional<FitNode> fit_node(db::Store& store, const db::ResultRecord& rec,
+                                const std::string& direction,
+                                const std::optional<std::string>& study) {
+  if (rec.kind != "power_law") return std::nullopt;
+  const json j = json::parse(rec.result_json, nullptr, false);
+  if (!j.is_object() || j.value("direction", "") != direction || !j.contains("A") ||
+      !j["A"].is_number())
+    return std::nullopt;
+  if (study && j.value("study", "") != *study) return std::nullopt;
+  FitNode n;
+  n.eta_star = number_or(j, "eta_star", 0.0);
+  n.zeta = number_or(j, "zeta", 0.0);  // fits from before the friction have none
+  for (const char* k : kFitLevers)
+    if (j.contains(k) && j[k].is_number()) n.levers[k] = j[k].get<double>();
+  n.levers["eta_star"] = n.eta_star;
+  n.levers["zeta"] = n.zeta;
+  n.A = j["A"].get<double>();
+  n.B = j["B"].get<double>();
+  n.theta_s = j["theta_s"].get<double>();
+  n.ca_min = number_or(j, "ca_min", 0.0);
+  n.ca_lo = number_or(j, "ca_lo", 0.0);
+  n.ca_hi = number_or(j, "ca_hi", 0.0);
+  n.normalised = j.value("form", "plain") == "normalised";
+  n.options.form = n.normalised ? calibration::FitForm::normalised : calibration::FitForm::plain;
+  n.options.space = j.value("space", "linear") == "log" ? calibration::FitSpace::log
+                                                        : calibration::FitSpace::linear;
+  n.options.ca_min = n.ca_min;
+  n.options.sigma_floor = number_or(j, "sigma_floor", 0.0);
+  n.options.huber = number_or(j, "huber", 0.0);  // null: no robust loss
+  n.study = j.value("study", "");
+  n.fit_id = rec.id;
+  if (!rec.run_ids.empty()) set_eq18_from_run(store, rec.run_ids.front(), n);
+  return n;
+}
+
 std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direction,
                                      const std::optional<std::string>& study,
                                      const InvertParam& param) {
   std::map<double, FitNode> latest;  // fits() is in id order: later ones replace
   for (const auto& rec : store.fits()) {
-    if (rec.kind != "power_law") continue;
-    const json j = json::parse(rec.result_json, nullptr, false);
-    if (!j.is_object() || j.value("direction", "") != direction || !j.contains("A") ||
-        !j["A"].is_number())
-      continue;
-    if (study && j.value("study", "") != *study) continue;
-    FitNode n;
-    n.eta_star = number_or(j, "eta_star", 0.0);
-    n.zeta = number_or(j, "zeta", 0.0);  // fits from before the friction have none
+    auto parsed = fit_node(store, rec, direction, study);
+    if (!parsed) continue;
+    FitNode& n = *parsed;
     n.value = param.of(n);
-    n.A = j["A"].get<double>();
-    n.B = j["B"].get<double>();
-    n.theta_s = j["theta_s"].get<double>();
-    n.ca_min = number_or(j, "ca_min", 0.0);
-    n.ca_lo = number_or(j, "ca_lo", 0.0);
-    n.ca_hi = number_or(j, "ca_hi", 0.0);
-    n.normalised = j.value("form", "plain") == "normalised";
-    n.options.form = n.normalised ? calibration::FitForm::normalised : calibration::FitForm::plain;
-    n.options.space = j.value("space", "linear") == "log" ? calibration::FitSpace::log
-                                                          : calibration::FitSpace::linear;
-    n.options.ca_min = n.ca_min;
-    n.options.sigma_floor = number_or(j, "sigma_floor", 0.0);
-    n.options.huber = number_or(j, "huber", 0.0);  // null: no robust loss
-    n.study = j.value("study", "");
-    n.fit_id = rec.id;
-    if (!rec.run_ids.empty()) set_eq18_from_run(store, rec.run_ids.front(), n);
-    // One family: a surrogate in zeta through fits at different eta* (or the
-    // reverse) would read the other parameter's effect as this one's.
+    // One family: a surrogate in zeta through fits at different eta* (or
+    // slip length, ...) would read the other lever's effect as this one's.
     if (!latest.empty()) {
       const FitNode& f0 = latest.begin()->second;
-      const double o0 = param.other_of(f0);
-      if (std::abs(param.other_of(n) - o0) > 1e-12 * std::max(1.0, std::abs(o0)))
-        throw std::invalid_argument("the " + direction + " fits differ in " + param.other +
+      if (const auto other = differing_lever(f0, n, {param.name}))
+        throw std::invalid_argument("the " + direction + " fits differ in " + *other +
                                     " as well as in " + param.name + " (fits " +
                                     std::to_string(f0.fit_id) + " and " + std::to_string(n.fit_id) +
                                     "): give --study to invert one family");
@@ -90,41 +119,13 @@ std::vector<FitNode> surrogate_nodes(db::Store& store, const std::string& direct
 
 namespace {
 
-// Monotone piecewise-cubic Hermite interpolation (Fritsch & Carlson 1980,
-// SIAM J. Numer. Anal. 17:238, with the three-point end slopes of Fritsch &
-// Butland) of v(node) in the parameter, on the interval [k, k + 1] at fraction f.
-// Linear between two nodes. Smooth across nodes, so the misfit has no kink,
-// and no false minimum, on a simulated value; monotone, so a noisy fit does not
-// make it overshoot.
+// v(node) interpolated in the parameter (calibration/pchip.hpp) on the
+// interval [k, k + 1] at fraction f.
 template <class V>
 double pchip(const std::vector<FitNode>& n, std::size_t k, double f, V v) {
-  if (n.size() < 2) return v(n[0]);
-  const std::size_t m = n.size() - 1;  // intervals
-  auto h = [&](std::size_t i) { return n[i + 1].value - n[i].value; };
-  auto del = [&](std::size_t i) { return (v(n[i + 1]) - v(n[i])) / h(i); };
-  auto slope = [&](std::size_t i) {
-    if (m == 1) return del(0);
-    if (i == 0 || i == m) {
-      // One-sided three-point slope, kept monotone.
-      const std::size_t j = i == 0 ? 0 : m - 1, o = i == 0 ? 1 : m - 2;
-      const double h0 = h(j), h1 = h(o), d0 = del(j), d1 = del(o);
-      double d = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
-      if (d * d0 <= 0)
-        d = 0;
-      else if (d0 * d1 <= 0 && std::abs(d) > 3 * std::abs(d0))
-        d = 3 * d0;
-      return d;
-    }
-    const double d0 = del(i - 1), d1 = del(i);
-    if (d0 * d1 <= 0) return 0.0;
-    const double w1 = 2 * h(i) + h(i - 1), w2 = h(i) + 2 * h(i - 1);
-    return (w1 + w2) / (w1 / d0 + w2 / d1);
-  };
-  const double y0 = v(n[k]), y1 = v(n[k + 1]), hk = h(k);
-  const double d0 = slope(k) * hk, d1 = slope(k + 1) * hk;
-  const double f2 = f * f, f3 = f2 * f;
-  return (2 * f3 - 3 * f2 + 1) * y0 + (f3 - 2 * f2 + f) * d0 + (-2 * f3 + 3 * f2) * y1 +
-         (f3 - f2) * d1;
+  std::vector<double> x, y;
+  for (const auto& node : n) x.push_back(node.value), y.push_back(v(node));
+  return calibration::pchip(x, y, k, f);
 }
 
 }  // namespace

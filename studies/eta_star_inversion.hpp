@@ -13,6 +13,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,12 +24,18 @@
 
 namespace dca::studies {
 
+// The levers a power-law fit records (studies/tube_fits.hpp, fit_levers):
+// eta_star and zeta always, the others where the fitted scenes had them.
+inline constexpr const char* kFitLevers[] = {"eta_star", "zeta", "slip_length", "theta_r",
+                                             "theta_a"};
+
 struct FitNode {
   double value = 0;  // the inverted parameter's value at this fit (Pa s)
   double A = 0, B = 0, theta_s = 0, ca_min = 0;
   bool normalised = false;
   std::int64_t fit_id = 0;
   double eta_star = 0, zeta = 0;             // both, as the fitted runs had them
+  std::map<std::string, double> levers{};    // every lever the fit records (kFitLevers)
   double ca_lo = 0, ca_hi = 0;               // the fitted runs' Ca range (0: not recorded)
   double eta = 0, L0 = 0, area_over_L0 = 1;  // of the fitted runs, for Eq. 18
   calibration::PowerLawOptions options{};    // the fit's, so new fits can match it
@@ -50,6 +57,14 @@ InvertParam invert_param(const std::string& name);
 
 // eta, L0 and the contact area of a fitted run's scene, for Eq. 18.
 void set_eq18_from_run(db::Store& store, std::int64_t run_id, FitNode& n);
+// A stored power-law fit of the direction (and study, when given) as a node,
+// or nullopt for another kind, direction or study, or a fit that failed.
+std::optional<FitNode> fit_node(db::Store& store, const db::ResultRecord& rec,
+                                const std::string& direction,
+                                const std::optional<std::string>& study);
+// The first lever (kFitLevers, other than those in except) in which two fits differ.
+std::optional<std::string> differing_lever(const FitNode& a, const FitNode& b,
+                                           const std::vector<std::string>& except);
 // The latest stored fit per value of the parameter for a direction (of one
 // study when given). Throws std::invalid_argument when the fits differ in
 // the other parameter too (the surrogate would mix two families).

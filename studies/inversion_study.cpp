@@ -12,6 +12,7 @@
 #include "calibration/lab_curve.hpp"
 #include "core/forces/interfacial_viscosity.hpp"
 #include "core/scene_io/scene_json.hpp"
+#include "studies/multi_inversion.hpp"
 #include "studies/tube_fits.hpp"
 
 using nlohmann::json;
@@ -23,45 +24,92 @@ json finite(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-// A direction column selects its rows; without one every row is taken as the
-// requested direction.
+}  // namespace
+
 std::vector<calibration::LabPoint> lab_points(const InversionRequest& req) {
-  const auto lab = calibration::read_lab_curve(req.target, req.eta, req.gamma);
+  auto lab = calibration::read_lab_curve(req.target, req.eta, req.gamma);
   std::vector<calibration::LabPoint> use;
-  for (const auto& p : lab)
-    if (p.direction.empty() || p.direction == req.direction) use.push_back(p);
+  for (auto& p : lab) {
+    if (req.direction == "both") {
+      if (p.direction.empty())
+        throw std::invalid_argument("--direction both: '" + req.target +
+                                    "' needs a direction column (advancing | receding) on every "
+                                    "row");
+      use.push_back(p);
+    } else if (p.direction.empty() || p.direction == req.direction) {
+      p.direction = req.direction;
+      use.push_back(p);
+    }
+  }
   if (use.empty())
     throw std::invalid_argument("--target: no " + req.direction + " rows in '" + req.target + "'");
   return use;
 }
 
-// The --verify spec with the parameter at e and the lab's direction in place
-// of any eta*, slip-length, zeta or direction axis it varies, named after its
-// role.
-StudySpec sweep_spec(const InversionRequest& req, const InvertParam& param, double e,
-                     const std::string& role) {
-  json spec = core::read_json_file(req.verify);
+// The --verify spec with the levers set and the lab's direction in place of
+// any eta*, slip-length, zeta, pinning or direction axis it varies, named after its role.
+StudySpec sweep_spec(const std::string& verify,
+                     const std::vector<std::pair<std::string, double>>& set,
+                     const std::string& direction, const std::string& role) {
+  json spec = core::read_json_file(verify);
   if (!spec.is_object() || !spec.contains("vary") || !spec["vary"].is_array())
-    throw std::invalid_argument("--verify: '" + req.verify + "' is not a sweep spec with /vary");
+    throw std::invalid_argument("--verify: '" + verify + "' is not a sweep spec with /vary");
   json vary = json::array();
   for (const auto& ax : spec["vary"]) {
     const std::string p = expand_param(ax.value("param", ""));
+    const bool set_here =
+        std::any_of(set.begin(), set.end(), [&](const auto& s) { return s.first == p; });
     if (p == "forces.interfacial_viscosity.eta_star" || p == "substrate.direction" ||
-        p == "forces.interfacial_viscosity.slip_length" || p == param.path)
+        p == "forces.interfacial_viscosity.slip_length" || set_here)
       continue;
     vary.push_back(ax);
   }
-  vary.push_back({{"param", param.path}, {"values", {e}}});
-  vary.push_back({{"param", "direction"}, {"values", {req.direction}}});
+  for (const auto& [path, v] : set) vary.push_back({{"param", path}, {"values", {v}}});
+  vary.push_back({{"param", "direction"}, {"values", {direction}}});
   spec["vary"] = vary;
-  char name[128];
-  std::snprintf(name, sizeof name, "%s_%s_%s_%.6g",
-                spec.value("name", std::string("study")).c_str(), role.c_str(),
-                req.direction.c_str(), e);
+  std::string name = spec.value("name", std::string("study")) + "_" + role + "_" + direction;
+  for (const auto& kv : set) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "_%.6g", kv.second);
+    name += buf;
+  }
   spec["name"] = name;
-  return parse_study_spec(spec, std::filesystem::path(req.verify).parent_path().string(),
-                          "--verify '" + req.verify + "'");
+  return parse_study_spec(spec, std::filesystem::path(verify).parent_path().string(),
+                          "--verify '" + verify + "'");
 }
+
+std::optional<FitNode> fit_sweep(db::Store& store, const std::string& study, double theta_s,
+                                 const FitNode& like, std::string& error) {
+  TubeFitOptions fo;
+  fo.study = study;
+  fo.theta_s_advancing = fo.theta_s_receding = theta_s;
+  fo.fit = like.options;
+  const auto vf = fit_tube_runs(store, fo);
+  if (vf.size() != 1 || !vf[0].error.empty()) {
+    error = vf.empty() ? "no runs with an angle" : vf[0].error;
+    return std::nullopt;
+  }
+  FitNode node;
+  node.A = vf[0].fit.A;
+  node.B = vf[0].fit.B;
+  node.theta_s = vf[0].theta_s;
+  node.ca_min = vf[0].fit.ca_min;
+  node.normalised = like.normalised;
+  node.fit_id = vf[0].fit_id;
+  node.eta_star = vf[0].eta_star;
+  node.zeta = vf[0].zeta;
+  node.levers = vf[0].levers;
+  node.levers["eta_star"] = node.eta_star;
+  node.levers["zeta"] = node.zeta;
+  node.ca_lo = vf[0].fit.ca_lo;
+  node.ca_hi = vf[0].fit.ca_hi;
+  node.options = fo.fit;
+  node.study = study;
+  if (!vf[0].run_ids.empty()) set_eq18_from_run(store, vf[0].run_ids.front(), node);
+  return node;
+}
+
+namespace {
 
 // The simulated sweeps of one inversion: each run through run_study and
 // fitted with the stored fits' options; their records for the result.
@@ -73,7 +121,7 @@ class Sweeps {
 
   // The node at value e, or nullopt with `error` set.
   std::optional<FitNode> at(double e, const std::string& role, std::string& error) {
-    const StudySpec spec = sweep_spec(req_, param_, e, role);
+    const StudySpec spec = sweep_spec(req_.verify, {{param_.path, e}}, req_.direction, role);
     if (watch_.note) {
       char line[256];
       std::snprintf(line, sizeof line, "%s: sweep at %s = %g Pa s (%s)", role.c_str(),
@@ -103,32 +151,13 @@ class Sweeps {
  private:
   // theta_s of the surrogate at e (its rate-independent limit; the nearest
   // fitted value outside their range), and the stored fits' options.
+  // Fitted with the stored fits' options and theta_s of the surrogate at e
+  // (its rate-independent limit; the nearest fitted value outside their range).
   std::optional<FitNode> fit(const std::string& study, double e, std::string& error) {
-    TubeFitOptions fo;
-    fo.study = study;
     const double ec = std::clamp(e, nodes_.front().value, nodes_.back().value);
-    fo.theta_s_advancing = fo.theta_s_receding =
-        surrogate_theta(nodes_, 1e-300, ec, req_.direction);
-    fo.fit = nodes_.front().options;
-    const auto vf = fit_tube_runs(store_, fo);
-    if (vf.size() != 1 || !vf[0].error.empty()) {
-      error = vf.empty() ? "no runs with an angle" : vf[0].error;
-      return std::nullopt;
-    }
-    FitNode node{e,
-                 vf[0].fit.A,
-                 vf[0].fit.B,
-                 vf[0].theta_s,
-                 vf[0].fit.ca_min,
-                 nodes_.front().normalised,
-                 vf[0].fit_id};
-    node.eta_star = vf[0].eta_star;
-    node.zeta = vf[0].zeta;
-    node.ca_lo = vf[0].fit.ca_lo;
-    node.ca_hi = vf[0].fit.ca_hi;
-    node.options = fo.fit;
-    node.study = study;
-    if (!vf[0].run_ids.empty()) set_eq18_from_run(store_, vf[0].run_ids.front(), node);
+    auto node = fit_sweep(store_, study, surrogate_theta(nodes_, 1e-300, ec, req_.direction),
+                          nodes_.front(), error);
+    if (node) node->value = e;
     return node;
   }
 
@@ -269,16 +298,11 @@ std::int64_t store_inversion(db::Store& store, const InversionRequest& req, cons
   rec.run_ids.erase(std::unique(rec.run_ids.begin(), rec.run_ids.end()), rec.run_ids.end());
   return store.store_fit(rec);
 }
+}  // namespace
 
-// The lab's Ca range against the fitted runs' (common to all fits): a lab
-// curve wholly outside it is refused, one reaching beyond it is flagged, as
-// the surrogate extrapolates the power law there.
-json ca_coverage(const std::vector<calibration::LabPoint>& use, const std::vector<FitNode>& nodes) {
+json ca_coverage(const std::vector<calibration::LabPoint>& use, double fit_lo, double fit_hi) {
   double lab_lo = use.front().ca, lab_hi = use.front().ca;
   for (const auto& p : use) lab_lo = std::min(lab_lo, p.ca), lab_hi = std::max(lab_hi, p.ca);
-  double fit_lo = 0, fit_hi = std::numeric_limits<double>::infinity();
-  for (const auto& n : nodes)
-    fit_lo = std::max(fit_lo, n.ca_lo), fit_hi = std::min(fit_hi, n.ca_hi);
   if (!(fit_hi > 0) || !std::isfinite(fit_hi))
     return {{"lab", {lab_lo, lab_hi}}, {"fits", nullptr}};
   if (lab_hi < fit_lo || lab_lo > fit_hi) {
@@ -294,14 +318,24 @@ json ca_coverage(const std::vector<calibration::LabPoint>& use, const std::vecto
           {"extrapolated", lab_lo < fit_lo * (1 - 1e-9) || lab_hi > fit_hi * (1 + 1e-9)}};
 }
 
-}  // namespace
-
-InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,
+InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req_in,
                                   const InversionWatch& watch) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto use = lab_points(req);
+  InversionRequest req = req_in;
+  if (req.params.size() == 1) req.param = req.params.front();
   const std::optional<std::string> study =
       req.study.empty() ? std::nullopt : std::optional(req.study);
+  // The slip length is a Navier wall's where the fits record one, else the
+  // paper's, through eta* and Eq. 18.
+  if (req.params.size() <= 1 && req.param == "slip_length" &&
+      !fits_record_lever(store, "slip_length", study))
+    req.param = "eta_star";
+  if (req.params.size() > 1 || req.direction == "both" ||
+      (req.param != "eta_star" && req.param != "zeta")) {
+    if (req.params.empty()) req.params = {req.param};
+    return invert_lab_curve_grid(store, req, watch);
+  }
+  const auto use = lab_points(req);
   const InvertParam P = invert_param(req.param);
   const auto nodes = surrogate_nodes(store, req.direction, study, P);
   if (nodes.size() < 2)
@@ -313,7 +347,10 @@ InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,
   if (!(value_hi >= nodes.back().value) || !std::isfinite(value_hi))
     throw std::invalid_argument("--max: must be >= the largest fitted " + P.label + " (" +
                                 std::to_string(nodes.back().value) + " Pa s) and finite");
-  const json coverage = ca_coverage(use, nodes);
+  double fit_lo = 0, fit_hi = std::numeric_limits<double>::infinity();
+  for (const auto& n : nodes)
+    fit_lo = std::max(fit_lo, n.ca_lo), fit_hi = std::min(fit_hi, n.ca_hi);
+  const json coverage = ca_coverage(use, fit_lo, fit_hi);
 
   Sweeps sweeps(store, req, P, nodes, watch);
   RefineOptions ro;

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include "core/run_result.hpp"
 
@@ -28,6 +29,27 @@ double num(const json& j, const char* k) {
 
 }  // namespace
 
+std::map<std::string, double> fit_levers(const json& scene) {
+  const json forces = scene.is_object() ? scene.value("forces", json::object()) : json::object();
+  auto at = [&](const char* force, const char* key) {
+    return forces.contains(force) && forces[force].is_object() ? num(forces[force], key)
+                                                               : std::nan("");
+  };
+  auto or0 = [](double v) { return std::isfinite(v) ? v : 0.0; };
+  std::map<std::string, double> l{{"eta_star", or0(at("interfacial_viscosity", "eta_star"))},
+                                  {"zeta", or0(at("contact_line_friction", "zeta"))}};
+  if (forces.contains("laminar_viscosity") && forces["laminar_viscosity"].is_object() &&
+      forces["laminar_viscosity"].value("wall", "") == "navier")
+    l["slip_length"] = or0(at("laminar_viscosity", "slip_length"));
+  if (forces.contains("contact_line_pinning") && forces["contact_line_pinning"].is_object()) {
+    const double r = at("contact_line_pinning", "theta_r"),
+                 a = at("contact_line_pinning", "theta_a");
+    if (std::isfinite(r)) l["theta_r"] = r;
+    if (std::isfinite(a)) l["theta_a"] = a;
+  }
+  return l;
+}
+
 json to_json(const TubeFit& f) {
   json j = {{"eta_star", f.eta_star},
             {"zeta", f.zeta},
@@ -36,6 +58,7 @@ json to_json(const TubeFit& f) {
             {"theta_s_source", f.theta_s_source},
             {"run_ids", f.run_ids},
             {"fit_id", f.fit_id}};
+  for (const auto& [k, v] : f.levers) j[k] = v;
   json failed = json::array();
   for (const auto& [id, why] : f.skipped_failed)
     failed.push_back({{"run_id", id}, {"termination", why}});
@@ -74,30 +97,24 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
       throw std::invalid_argument("--study: no study named '" + *opt.study + "' in the store");
     study_id = s->id;
   }
-  // (eta*, zeta, direction) -> rows with an angle, and the runs left out
-  std::map<std::tuple<double, double, std::string>, Group> groups;
+  // (eta*, zeta, the other levers, direction) -> rows with an angle, and the runs left out
+  std::map<std::tuple<double, double, std::map<std::string, double>, std::string>, Group> groups;
   for (const auto& r : store.runs(study_id)) {
     const json scene = json::parse(r.scene_json, nullptr, false);
     const json sum = json::parse(r.summary_json, nullptr, false);
     if (!scene.is_object() || !sum.is_object() || !scene.contains("probes") ||
         !scene["probes"].contains("tube") || !scene.contains("substrate"))
       continue;
-    // eta* from the scene, so that a failed run (no summary values) is placed
-    // in its group too.
-    double eta = 0;
-    if (const auto& f = scene.value("forces", json::object());
-        f.contains("interfacial_viscosity") && f["interfacial_viscosity"].is_object())
-      eta = num(f["interfacial_viscosity"], "eta_star");
-    if (!std::isfinite(eta)) eta = 0;
-    double zeta = 0;
-    if (const auto& f = scene.value("forces", json::object());
-        f.contains("contact_line_friction") && f["contact_line_friction"].is_object())
-      zeta = num(f["contact_line_friction"], "zeta");
-    if (!std::isfinite(zeta)) zeta = 0;
+    // The levers from the scene, so that a failed run (no summary values) is
+    // placed in its group too.
+    auto levers = fit_levers(scene);
+    const double eta = levers.at("eta_star"), zeta = levers.at("zeta");
+    levers.erase("eta_star");
+    levers.erase("zeta");
     if (opt.eta_star && std::abs(eta - *opt.eta_star) > 1e-12 * std::max(1.0, *opt.eta_star))
       continue;
     const std::string dir = scene["substrate"].value("direction", "advancing");
-    Group& g = groups[{eta, zeta, dir}];
+    Group& g = groups[{eta, zeta, levers, dir}];
     if (core::is_failure_name(r.termination)) {
       g.failed.emplace_back(r.id, r.termination);
       continue;
@@ -122,7 +139,8 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
     TubeFit f;
     f.eta_star = std::get<0>(key);
     f.zeta = std::get<1>(key);
-    f.direction = std::get<2>(key);
+    f.levers = std::get<2>(key);
+    f.direction = std::get<3>(key);
     f.skipped_failed = group.failed;
     f.skipped_unmeasured = group.unmeasured;
     if (rows.empty()) {
