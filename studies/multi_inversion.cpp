@@ -32,6 +32,22 @@ double grid_interp(const std::vector<std::vector<double>>& axes, const std::vect
   return calibration::pchip(ax, y, k, f);
 }
 
+// --study may name several studies, comma-separated (a grid swept in parts).
+std::vector<std::string> study_names(const std::optional<std::string>& study) {
+  std::vector<std::string> out;
+  if (study)
+    for (std::size_t at = 0; at <= study->size();) {
+      const std::size_t end = std::min(study->find(',', at), study->size());
+      out.push_back(study->substr(at, end - at));
+      at = end + 1;
+    }
+  return out;
+}
+
+bool in_studies(const std::vector<std::string>& studies, const FitNode& n) {
+  return studies.empty() || std::find(studies.begin(), studies.end(), n.study) != studies.end();
+}
+
 }  // namespace
 
 Lever lever(const std::string& name) {
@@ -90,12 +106,13 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
     const auto it = n.levers.find(p);
     return it == n.levers.end() ? std::nan("") : it->second;
   };
+  const auto studies = study_names(study);
   std::optional<FitNode> first;
   std::map<std::string, std::vector<FitNode>> latest;  // per direction, later fits last
   for (const auto& dir : directions) {
     for (const auto& rec : store.fits()) {
-      auto n = fit_node(store, rec, dir, study);
-      if (!n) continue;
+      auto n = fit_node(store, rec, dir, std::nullopt);
+      if (!n || !in_studies(studies, *n)) continue;
       for (const auto& p : params)
         if (!std::isfinite(value_of(*n, p)))
           throw std::invalid_argument("fit " + std::to_string(n->fit_id) + " has no " + p +
@@ -178,9 +195,12 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
 
 bool fits_record_lever(db::Store& store, const std::string& lever,
                        const std::optional<std::string>& study) {
+  const auto studies = study_names(study);
   for (const char* dir : {"advancing", "receding"})
     for (const auto& rec : store.fits())
-      if (const auto n = fit_node(store, rec, dir, study); n && n->levers.count(lever)) return true;
+      if (const auto n = fit_node(store, rec, dir, std::nullopt);
+          n && in_studies(studies, *n) && n->levers.count(lever))
+        return true;
   return false;
 }
 

@@ -42,8 +42,8 @@ struct GridSurrogate {
   std::pair<double, double> ca_range(const std::string& direction) const;
 };
 
-// The latest fit per grid point of the levers in each direction (of one study
-// when given). Throws std::invalid_argument when a grid point has no fit (it
+// The latest fit per grid point of the levers in each direction (of the
+// studies named, comma-separated, when given). Throws std::invalid_argument when a grid point has no fit (it
 // names it), a lever has fewer than 2 values, or the fits differ in a lever
 // that is not inverted.
 GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& params,

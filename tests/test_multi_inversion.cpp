@@ -42,7 +42,7 @@ struct Family {
   Family() { fs::remove(db); }
   ~Family() { fs::remove(db), fs::remove(csv); }
   void put(dca::db::Store& store, const std::string& dir, double zeta, double slip,
-           double theta_a = 75) {
+           double theta_a = 75, const std::string& study = "") {
     dca::db::ResultRecord r;
     r.kind = "power_law";
     r.result_json = nlohmann::json{
@@ -55,13 +55,16 @@ struct Family {
         {"B", 0.6},
         {"theta_s", dir == "advancing" ? 70.0 : 60.0},
         {"ca_lo", 1e-3},
-        {"ca_hi", 3e-2}}.dump();
+        {"ca_hi", 3e-2},
+        {"study",
+         study}}.dump();
     store.store_fit(r);
   }
+  // Each slip length its own study, as a grid swept in parts.
   void grid(dca::db::Store& store) {
     for (const char* dir : {"advancing", "receding"})
       for (double z : {0.0, 0.6, 1.2})
-        for (double s : {0.0, 5e-5}) put(store, dir, z, s);
+        for (double s : {0.0, 5e-5}) put(store, dir, z, s, 75, s > 0 ? "slip" : "no_slip");
   }
   void lab(double zeta, double slip, bool with_direction = true) {
     std::ofstream o(csv);
@@ -115,6 +118,12 @@ TEST_CASE("Grid inversion: zeta and slip length from advancing and receding curv
   CHECK(j["profiles"]["zeta"]["x"].size() == 41);
   CHECK(j["curves"]["receding"]["theta_d"].size() == 60);
   CHECK(j["fit_id"].get<std::int64_t>() > 0);
+  req.study = "no_slip,slip";  // the grid's two parts named
+  CHECK(invert_lab_curve(store, req).result["values"]["zeta"].get<double>() ==
+        Approx(0.9).epsilon(1e-3));
+  req.study = "no_slip";
+  CHECK_THROWS_WITH(invert_lab_curve(store, req), Catch::Contains("one value of slip_length"));
+  req.study.clear();
 
   // One direction alone leaves zeta and the slip length traded off along a
   // line (ln A = 1.5 zeta - 4000 slip): the slip length's profile is flat

@@ -505,6 +505,8 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"tube_friction_fig6", 6},
                                                               {"tube_friction_selftest", 6},
                                                               {"tube_friction_fig8_12", 30},
+                                                              {"tube_friction_slip_grid", 30},
+                                                              {"tube_friction_selftest_grid", 10},
                                                               {"spreading_friction", 3},
                                                               {"resolution_tube", 4},
                                                               {"resolution_sessile", 3}};
