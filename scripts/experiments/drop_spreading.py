@@ -9,6 +9,11 @@ WINDOW. Its area A is conserved, so a circular cap ties b to theta,
 
     b(theta) = sin(theta) * sqrt(A / (theta - sin(theta) cos(theta))),
 
+with A the effective area of the measured circles (least squares of b
+against b(theta) over the samples compared: the fitted circles stand about
+half a particle inside the liquid's edge, and the sum of m/rho counts the
+surface particles' low density as area, so neither the block's area nor that
+sum gives the circles' b(theta));
 and if the contact line obeys the tube's measured law everywhere,
 |cos theta - cos theta_s| = A_fit Ca^B (divided by 1 + cos theta_s in the
 normalised form), the base width follows
@@ -16,7 +21,8 @@ normalised form), the base width follows
     db/dt = (gamma / eta) * Ca(theta(b)),
 
 integrated here from the drop's own state at T0 (after the first inertial
-collapse of the square block), with theta_s the drop's own final angle. The
+collapse of the square block), with theta_s the static angle of this drop:
+the final angle of the zeta = 0 run, which comes to rest (or --theta-s). The
 same ODE with the friction alone, Ca = gamma (cos theta_s - cos theta) / (zeta
 gamma / eta) (the molecular-kinetic law without the hydrodynamic bending),
 shows how much of the drop's slowness the friction carries.
@@ -136,9 +142,11 @@ def main():
     ap.add_argument("--tube-study", default="tube_friction_fig8_12")
     ap.add_argument("--gamma", type=float, default=0.259)
     ap.add_argument("--eta", type=float, default=0.04)
-    ap.add_argument("--t0", type=float, default=0.004, help="start of the comparison (s)")
+    ap.add_argument("--t0", type=float, default=0.005, help="start of the comparison (s)")
     ap.add_argument("--window", type=float, default=1e-3, help="speed: least squares over (s)")
-    ap.add_argument("--final", type=float, default=0.005, help="theta_s: mean over the last (s)")
+    ap.add_argument("--final", type=float, default=0.005, help="final angle: mean over the last (s)")
+    ap.add_argument("--theta-s", type=float, help="the drop's static angle (deg; default: the final "
+                    "angle of the zeta = 0 run)")
     ap.add_argument("--out", help="figure: b(t) and theta(Ca) per zeta")
     a = ap.parse_args()
 
@@ -147,17 +155,27 @@ def main():
     if not runs:
         raise SystemExit(f"no finished runs of study '{a.drop_study}' in {a.drop_store}")
     panels = []
+    theta_s = a.theta_s
+    if theta_s is None:
+        if 0.0 not in runs:
+            raise SystemExit("no zeta = 0 run for the static angle: give --theta-s")
+        t, b, th, area = series(dcon, runs[0.0])
+        theta_s = float(np.mean(th[t >= t[-1] - a.final]))
+    cs = math.cos(math.radians(theta_s))
+    print(f"static angle of the drop: {theta_s:.2f} deg")
     for zeta in sorted(runs):
         t, b, th, area = series(dcon, runs[zeta])
-        A = float(np.mean(area))
+        late = t >= a.t0
+        unit = np.array([b_of_theta(math.radians(x), 1.0) for x in th[late]])
+        A = float(np.sum(b[late] * unit) / np.sum(unit * unit)) ** 2
         end = t >= t[-1] - a.final
-        theta_s = float(np.mean(th[end]))
-        cs = math.cos(math.radians(theta_s))
         v = slope(t, b, a.window)
         law = tube_law(tcon, a.tube_study, zeta)
         print(f"zeta = {zeta:g} Pa s (run {runs[zeta]}): {len(t)} samples to {t[-1] * 1e3:.1f} ms, "
-              f"area {A * 1e6:.4f} mm^2, final theta {theta_s:.2f} deg "
+              f"effective area {A * 1e6:.4f} mm^2 (sum of m/rho {np.mean(area) * 1e6:.4f}), "
+              f"final theta {np.mean(th[end]):.2f} deg "
               f"(b {b[end].mean() * 1e3:.4f} mm; circular cap at that angle: "
+              f"{b_of_theta(math.radians(float(np.mean(th[end]))), A) * 1e3:.4f} mm, at theta_s: "
               f"{b_of_theta(math.radians(theta_s), A) * 1e3:.4f} mm)")
         if law is None:
             print(f"  no stored {a.tube_study} advancing fit at zeta = {zeta:g}: run dca fit first")
@@ -175,12 +193,21 @@ def main():
 
         k0 = int(np.searchsorted(t, a.t0))
         t_sim, b_sim = t[k0:], b[k0:]
-        b0, b_inf = b_sim[0], float(b[end].mean())
+        # The spreading still to come from T0: to the cap at theta_s.
+        b0, b_inf = b_sim[0], b_of_theta(math.radians(theta_s), A)
         preds = {"tube law": integrate(b0, t_sim[0], t_sim[-1], A, ca_tube, a.gamma, a.eta)}
         if zeta > 0:
             preds["friction alone"] = integrate(b0, t_sim[0], t_sim[-1], A, ca_friction,
                                                 a.gamma, a.eta)
         span = b_inf - b0
+        if span <= 0.01 * b_inf:
+            print(f"  at {a.t0 * 1e3:g} ms the drop is already at its static shape (b {b0 * 1e3:.4f} mm, "
+                  f"cap at theta_s {b_inf * 1e3:.4f} mm): no spreading left to compare")
+            panels.append((zeta, t, b, th, v, {}, law, cs, norm))
+            continue
+        print(f"  from {a.t0 * 1e3:g} ms (b {b0 * 1e3:.4f} mm) to the cap at theta_s ({b_inf * 1e3:.4f} mm): "
+              f"the drop covers {(b_sim[-1] - b0) / span * 100:.0f} % by {t_sim[-1] * 1e3:.1f} ms, the tube law "
+              f"{(preds['tube law'][1][-1] - b0) / span * 100:.0f} %")
         for frac in (0.5, 0.9):
             lvl = b0 + frac * span
             line = f"  {int(frac * 100)} % of the spreading from {a.t0 * 1e3:g} ms: drop " \
