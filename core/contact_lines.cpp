@@ -90,18 +90,20 @@ void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim
   for (auto& g : groups) {
     if (rule.extent > 0) trim_to_foot(p, near, rule.extent, g);
     Line& l = found.emplace_back();
-    V wall_velocity = V::Zero();  // summed over the members
+    V wall_velocity = V::Zero(), velocity = V::Zero();  // summed over the members
     for (const std::size_t a : g) {
       l.members.push_back(near[a].i);
       l.centroid += p.x[near[a].i];
       l.normal += near[a].normal;
       wall_velocity += near[a].v_wall;
+      velocity += p.v[near[a].i];
     }
     const double n = static_cast<double>(l.members.size());
     l.centroid /= n;
     l.normal.normalize();
     l.tangent = turn<Dim>(l.normal);
     l.v_wall = (wall_velocity / n).dot(l.tangent);
+    l.u = (velocity / n).dot(l.tangent) - l.v_wall;
   }
   // Each new line continues the nearest old one on the same wall (within 10 L0).
   const double match2 = 100.0 * rule.L0 * rule.L0;
@@ -116,10 +118,21 @@ void ContactLineTracker<Dim>::update(const Particles<Dim>& p, const CellList<Dim
     if (best >= 0) {
       taken[best] = true;
       l.history = std::move(lines_[best].history);
+      l.u_history = std::move(lines_[best].u_history);
     }
-    if (!l.history.empty() && l.history.back().first >= t) l.history.pop_back();  // a re-evaluation
+    if (!l.history.empty() && l.history.back().first >= t) {  // a re-evaluation
+      l.history.pop_back();
+      l.u_history.pop_back();
+    }
     l.history.emplace_back(t, l.centroid);
-    while (l.history.front().first < t - rule.window) l.history.pop_front();
+    l.u_history.push_back(l.u);
+    while (l.history.front().first < t - rule.window) {
+      l.history.pop_front();
+      l.u_history.pop_front();
+    }
+    l.u_mean = 0;
+    for (const double u : l.u_history) l.u_mean += u;
+    l.u_mean /= static_cast<double>(l.u_history.size());
     // Least-squares slope of the position along the tangent; needs a quarter window.
     const std::size_t m = l.history.size();
     if (m >= 3 && l.history.back().first - l.history.front().first >= 0.25 * rule.window) {

@@ -38,8 +38,13 @@ class ContactLineTracker {
     double v_wall = 0;       // the wall's own speed along the tangent
     double v = 0;            // the contact line's speed along the tangent, relative to the wall
     bool has_speed = false;  // enough history for a slope
+    // The members' own mean speed along the tangent relative to the wall, now
+    // and averaged over the same window as v: v - u_mean is the part of the
+    // line's motion that is not the members' sliding (rolling, membership).
+    double u = 0, u_mean = 0;
     std::vector<std::uint32_t> members;        // indices into the particles (this state's order)
     std::deque<std::pair<double, V>> history;  // (t, centroid)
+    std::deque<double> u_history;              // u at the same times
   };
 
   // Finds this state's contact lines (positions at time t), matches them to the

@@ -12,6 +12,6 @@
 
 namespace dca::core {
 
-inline constexpr int kPhysicsVersion = 2;
+inline constexpr int kPhysicsVersion = 3;
 
 }  // namespace dca::core

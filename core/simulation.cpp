@@ -206,7 +206,10 @@ void Simulation<Dim>::apply_contact_line_friction() {
   if (spec->zeta == 0 && !pin) return;
   for (const auto& l : contact_lines_.lines()) {
     if (!l.has_speed) continue;
-    const double F = spec->force(l.v) + (pin ? pin->force(l.v) : 0.0);
+    // The split scheme: the members' sliding enters at its present speed, so
+    // that the friction's fastest feedback has no lag (core/forces/contact_line_friction.hpp).
+    const double v = spec->split > 0 ? l.v - l.u_mean + l.u : l.v;
+    const double F = spec->force(v) + (pin ? pin->force(l.v) : 0.0);
     const double f = F / static_cast<double>(l.members.size());
     for (const auto i : l.members) p_.a[i] += (f / p_.m[i]) * l.tangent;
   }

@@ -68,7 +68,7 @@ TEST_CASE("ContactLines: a line's speed is its slope along the wall, relative to
       const double t = k * 1e-4;
       Particles<2> p = base;
       for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.phase[i] == Phase::liquid) p.x[i][1] += v * t;
+        if (p.phase[i] == Phase::liquid) p.x[i][1] += v * t, p.v[i] = Vec<2>(0.0, v);
         if (p.phase[i] == Phase::solid) p.v[i] = Vec<2>(0.0, w);
       }
       cells.build(p, 9 * L0, 2);
@@ -82,6 +82,9 @@ TEST_CASE("ContactLines: a line's speed is its slope along the wall, relative to
       // A rigid shift keeps the region's members, so the slope is exact to round-off.
       CHECK(l.v * l.tangent[1] == Approx(v - w).margin(1e-9));
       CHECK(l.v_wall * l.tangent[1] == Approx(w).margin(1e-12));
+      // The members slide with the column: their speed now and over the window is the line's.
+      CHECK(l.u * l.tangent[1] == Approx(v - w).margin(1e-12));
+      CHECK(l.u_mean * l.tangent[1] == Approx(v - w).margin(1e-12));
     }
   }
 }
@@ -177,4 +180,24 @@ TEST_CASE("ContactLines: trimmed to its foot, a line keeps the members near the 
     }
     CHECK(hi - lo <= 1.0 * L0 + 1e-12);  // within 0.5 L0 either side of the foot
   }
+}
+
+TEST_CASE(
+    "ContactLineFriction: with a slip length the split law runs where the lagged one blows up",
+    "[contact_line]") {
+  // zeta/eta = 30 with a Navier slip length of 4 L0, receding at 130 mm/s: the
+  // law on the measured (lagged) v_cl alone drives the line's members into the
+  // wall within 4 ms (physics version 2); the split law does not.
+  auto run = [](double split) {
+    const Scene s = load_scene(
+        std::string(DCA_SOURCE_DIR) + "/scenes/capillary_tube_friction.json",
+        {"zeta=1.2", "slip_length=1e-4", "speed=0.13", "direction=receding", "time.max_steps=1100",
+         "threads=1", "forces.contact_line_friction.split=" + std::to_string(split)});
+    Simulation<2> sim(s);
+    return sim.run();
+  };
+  const auto lagged = run(0), split = run(1);
+  CHECK(lagged.reason == Termination::penetration);
+  CHECK(split.reason == Termination::step_limit);
+  CHECK(split.steps == 1100);
 }

@@ -1,7 +1,8 @@
 // The physics version (core/physics_version.hpp) against short reference runs:
-// a droplet, a sessile drop, and two capillary tubes with the substrate moving
-// (the paper's forces; the laminar viscosity with the first_layer interfacial
-// weight), a few hundred steps each. Their results are stored in
+// a droplet, a sessile drop, and three capillary tubes with the substrate
+// moving (the paper's forces; the laminar viscosity with the first_layer
+// interfacial weight; the friction configuration at zeta = 1.2 Pa s), a few
+// hundred steps each. Their results are stored in
 // tests/data/physics_reference.json under the physics version that produced
 // them; while that version is current the runs must reproduce them, so a change
 // that moves any result cannot land without raising the version (which changes
@@ -73,6 +74,12 @@ const std::vector<ReferenceRun>& reference_runs() {
         "geometry.jitter=0.05", "geometry.seed=1",
         "forces.interfacial_viscosity.weight=first_layer"},
        "eta"},
+      // The contact-line friction acts from 0.25 ms (a quarter of its window), the last ~150 steps.
+      {"tube_friction",
+       "scenes/capillary_tube_friction.json",
+       {"time.max_steps=300", "substrate.settle=0", "substrate.ramp=0.0002", "speed=0.05",
+        "geometry.jitter=0.05", "geometry.seed=1", "zeta=1.2"},
+       "alpha1"},
   };
   return runs;
 }

@@ -18,6 +18,16 @@
 // density_threshold rho0 (its kernel reaches past the free surface); its
 // centroid's position along the wall, least-squares over speed_window, gives
 // v_cl (core/contact_lines.cpp; core/simulation.cpp applies the force).
+//
+// Why split (the default): that v_cl lags the members' motion by about half
+// the window, and a force of gain zeta / (members' mass) on a lagged speed
+// oscillates and grows wherever the wall does not hold the members (a Navier
+// slip length of 1-4 L0 at zeta/eta = 15-30, or zeta/eta = 60 without slip:
+// penetration within milliseconds). The members' own mean sliding speed u is
+// known now, so the law takes v_cl - <u> + u, <u> u's mean over the same
+// window: in steady motion v_cl itself, in a transient the sliding at once
+// and only the rolling (v_cl - <u>, which moves with the flow, not with the
+// force) lagged.
 #pragma once
 
 #include <array>
@@ -35,9 +45,10 @@ struct ContactLineFriction {
   // the loop it is one form that adds nothing, so the loop is compiled once for it.
   static constexpr bool kAlwaysOn = true;
   static constexpr bool kAfterPairLoop = true;  // core/simulation.cpp applies it
-  double zeta, v_star, density_threshold, wall_distance_over_L0, speed_window, foot_extent_over_L0;
+  double zeta, v_star, density_threshold, wall_distance_over_L0, speed_window, foot_extent_over_L0,
+      split;  // split: 1 or 0 (a number, as every scene parameter here)
 
-  static constexpr std::array<ParamSpec<ContactLineFriction>, 6> kParams{{
+  static constexpr std::array<ParamSpec<ContactLineFriction>, 7> kParams{{
       {"zeta", "Pa s", 0.0, 0.0, 1e4, false, false,
        "contact-line friction coefficient: force per unit length zeta v_cl",
        &ContactLineFriction::zeta},
@@ -56,6 +67,10 @@ struct ContactLineFriction {
        "keep the region's members this close along the wall to its foot at the meniscus, "
        "leaving a film out of the line (0 = the whole region)",
        &ContactLineFriction::foot_extent_over_L0},
+      {"split", "-", 1.0, 0.0, 1.0, false, false,
+       "1: the members' sliding enters the line's speed undelayed (v_cl - <u> + u); 0: v_cl "
+       "as measured (physics version 2, unstable with a slip length)",
+       &ContactLineFriction::split},
   }};
 
   // Written only when set, so that scenes from before it keep their run identity.
