@@ -43,9 +43,9 @@ struct GridSurrogate {
 };
 
 // The latest fit per grid point of the levers in each direction (of the
-// studies named, comma-separated, when given). Throws std::invalid_argument when a grid point has no fit (it
-// names it), a lever has fewer than 2 values, or the fits differ in a lever
-// that is not inverted.
+// studies named, comma-separated, when given). Throws std::invalid_argument when a grid point has
+// no fit (it names it), a lever has fewer than 2 values, or the fits differ in a lever that is not
+// inverted.
 GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& params,
                              const std::vector<std::string>& directions,
                              const std::optional<std::string>& study);
