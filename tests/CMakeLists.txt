@@ -97,6 +97,16 @@ add_test(NAME "CLI: dca invert --refine names its allowed range"
                  --verify ${PROJECT_SOURCE_DIR}/studies/presets/fig6_quick.json)
 set_tests_properties("CLI: dca invert --refine names its allowed range" PROPERTIES
   PASS_REGULAR_EXPRESSION "--refine: 50; allowed 0 .. 20")
+add_test(NAME "CLI: dca invert names the levers --param allows"
+         COMMAND dca invert --target ${PROJECT_SOURCE_DIR}/studies/examples/jiang_advancing.csv
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --param zeta,slip)
+set_tests_properties("CLI: dca invert names the levers --param allows" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--param: 'slip'; allowed eta_star, slip_length, zeta, theta_r, theta_a")
+add_test(NAME "CLI: dca invert names the directions it allows"
+         COMMAND dca invert --target ${PROJECT_SOURCE_DIR}/studies/examples/jiang_advancing.csv
+                 --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db --direction up)
+set_tests_properties("CLI: dca invert names the directions it allows" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--direction: 'up'; allowed advancing, receding, both")
 add_test(NAME "CLI: dca fit says when a store holds no tube runs"
          COMMAND dca fit --db ${CMAKE_CURRENT_BINARY_DIR}/cli_tiny_study.db)
 set_tests_properties("CLI: dca fit says when a store holds no tube runs" PROPERTIES

@@ -66,13 +66,14 @@ struct Family {
       for (double z : {0.0, 0.6, 1.2})
         for (double s : {0.0, 5e-5}) put(store, dir, z, s, 75, s > 0 ? "slip" : "no_slip");
   }
-  void lab(double zeta, double slip, bool with_direction = true) {
+  void lab(double zeta, double slip, bool with_direction = true, double ca0 = 2e-3) {
     std::ofstream o(csv);
     o << (with_direction ? "ca,theta_d,sigma,direction\n" : "ca,theta_d,sigma\n");
     for (const char* dir : {"advancing", "receding"})
       for (int k = 0; k < 6; ++k) {
-        const double ca = 2e-3 * std::pow(10.0, k / 5.0);
-        o << ca << "," << family_theta(dir, ca, zeta, slip) << ",0.5";
+        const double ca = ca0 * std::pow(10.0, k / 5.0);
+        const double th = family_theta(dir, ca, zeta, slip);
+        o << ca << "," << (std::isfinite(th) ? th : 120.0) << ",0.5";
         o << (with_direction ? std::string(",") + dir : std::string()) << "\n";
       }
   }
@@ -177,6 +178,9 @@ TEST_CASE("Grid inversion: a missing grid point, a mixed family, bad requests ar
   req.params = {"zeta", "slip_length"};
   fam.lab(0.9, 3e-5, false);
   CHECK_THROWS_WITH(invert_lab_curve(store, req), Catch::Contains("needs a direction column"));
+  fam.lab(0.9, 3e-5, true, 0.1);  // Ca 0.1 .. 1, the fits 1e-3 .. 3e-2
+  CHECK_THROWS_WITH(invert_lab_curve(store, req),
+                    Catch::Contains("--target") && Catch::Contains("outside the fitted runs"));
   CHECK_THROWS_WITH(lever("slip"), Catch::Contains("zeta, slip_length, theta_r, theta_a"));
 }
 

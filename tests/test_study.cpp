@@ -508,6 +508,8 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"tube_friction_slip_grid", 30},
                                                               {"tube_friction_selftest_grid", 10},
                                                               {"spreading_friction", 3},
+                                                              {"resolution_tube_friction_25um", 3},
+                                                              {"resolution_tube_friction_50um", 3},
                                                               {"resolution_tube", 4},
                                                               {"resolution_sessile", 3}};
   std::size_t files = 0;
