@@ -143,8 +143,10 @@ def tube_points(store):
         z = dig(friction, "zeta") if isinstance(friction, dict) else None
         z = eta_key(z) if ok(z) else 0.0
         lever = "zeta" if isinstance(friction, dict) else "eta_star"
+        lam = dig(r["scene"], "forces", "laminar_viscosity")
+        slip = dig(lam, "slip_length") if isinstance(lam, dict) and lam.get("wall") == "navier" else 0.0
         pts.append({"run": r["id"], "ca": ca, "theta_d": td, "err": fnum(s.get("theta_d_stderr")),
-                    "eta_star": es, "zeta": z, "lever_name": lever,
+                    "slip": eta_key(slip) if ok(slip) else 0.0, "eta_star": es, "zeta": z, "lever_name": lever,
                     "lever": z if lever == "zeta" else es, "direction": dir_of(r),
                     "eta": eta_key(dig(r["scene"], "material", "eta")), "speed": fnum(
                         s.get("substrate_speed")),
@@ -157,6 +159,8 @@ def tube_points(store):
     pts = keep_largest_group(pts, "bulk", skip)
     # One configuration: the paper's (drawn against η*) or the friction one (against ζ).
     pts = keep_largest_group(pts, "lever_name", skip)
+    # One wall: a Navier slip length is a lever of its own (a grid over zeta and slip length).
+    pts = keep_largest_group(pts, "slip", skip)
     pts.sort(key=lambda p: (p["lever"], p["direction"], p["ca"], p["run"]))
     return pts, skip
 
@@ -209,6 +213,9 @@ def skipped_note(skip):
             "the paper's configuration (against η*)"
         parts.append(f"{skip['lever_name']} tube run(s) of the other configuration left out (shown: "
                      f"{kept}, the one with the most runs)")
+    if skip.get("slip"):
+        parts.append(f"{skip['slip']} tube run(s) at another wall slip length left out (shown: slip "
+                     f"length {skip['slip_kept']:g} m, the one with the most runs)")
     if skip.get("bulk"):
         parts.append(f"{skip['bulk']} tube run(s) with another bulk viscosity left out (shown: "
                      f"{skip['bulk_kept']}, the model with the most runs)")
