@@ -10,6 +10,16 @@
 #include <string>
 
 namespace dca::calibration {
+namespace {
+
+// Without lab sigmas the interval scales the misfit to a reduced chi^2 of 1;
+// a model that matches the curve exactly (a power-law correlation against a
+// power-law surrogate) would make that scale infinite and the interval a
+// point. The scale stops at a residual of 0.1 deg rms: no lab angle is known
+// better than that.
+constexpr double kMisfitFloor = 0.01;  // deg^2
+
+}  // namespace
 
 double points_misfit(const std::vector<LabPoint>& lab, const PointModel& model,
                      const std::vector<double>& x) {
@@ -74,7 +84,7 @@ InversionResult invert_parameter(const std::vector<LabPoint>& lab, const CurveMo
   const bool sigmas =
       std::all_of(lab.begin(), lab.end(), [](const LabPoint& p) { return p.sigma > 0; });
   const double n = static_cast<double>(lab.size());
-  const double scale = sigmas ? n : (n > 1 && best > 0 ? (n - 1) / best : n);
+  const double scale = sigmas ? n : (n > 1 ? (n - 1) / std::max(best, kMisfitFloor) : n);
   const double level = best * scale + 1.0;
   auto chi2 = [&](double e) { return f(e) * scale; };
   auto edge = [&](double inside, double outside) {
@@ -181,7 +191,7 @@ MultiInversionResult invert_parameters(const std::vector<LabPoint>& lab, const P
   const bool sigmas =
       std::all_of(lab.begin(), lab.end(), [](const LabPoint& p) { return p.sigma > 0; });
   const double n = static_cast<double>(lab.size());
-  const double scale = sigmas ? n : (best > 0 ? (n - static_cast<double>(d)) / best : n);
+  const double scale = sigmas ? n : (n - static_cast<double>(d)) / std::max(best, kMisfitFloor);
   const double level = best * scale + 1.0;
   res.lo.resize(d);
   res.hi.resize(d);

@@ -2,7 +2,8 @@
 // minimise the misfit between the lab angles and a model's over it in bounds, with NLopt: a global
 // stage (DIRECT-L, Gablonsky & Kelley 2001) over the whole interval, then a local one (BOBYQA,
 // Powell 2009) from its best point. The interval is where the misfit rises by one (chi^2 + 1 with
-// the lab sigmas; scaled by the reduced chi^2 when the file gives none).
+// the lab sigmas; scaled by the reduced chi^2 when the file gives none, with the misfit taken as at
+// least 0.01 deg^2, a 0.1 deg rms residual, so that an exact match does not make it a point).
 #pragma once
 
 #include <functional>

@@ -125,10 +125,6 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
               "the fits differ in " + *other + ", which is not inverted (fits " +
               std::to_string(first->fit_id) + " and " + std::to_string(n->fit_id) +
               "): add it to --param or give --study");
-        if (n->normalised != first->normalised)
-          throw std::invalid_argument("the fits mix the plain and the normalised form (fits " +
-                                      std::to_string(first->fit_id) + " and " +
-                                      std::to_string(n->fit_id) + "): refit one way");
       } else {
         first = n;
       }
@@ -187,6 +183,14 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
                                   "(a tensor grid); sweep it and dca fit");
     }
   }
+  // One form over the grid (earlier fits of a point in the other form are superseded).
+  const FitNode& f0 = g.nodes.begin()->second.front();
+  for (const auto& [dir, nodes] : g.nodes)
+    for (const auto& n : nodes)
+      if (n.normalised != f0.normalised)
+        throw std::invalid_argument("the grid's fits mix the plain and the normalised form (fits " +
+                                    std::to_string(f0.fit_id) + " and " + std::to_string(n.fit_id) +
+                                    "): refit one way");
   for (const char* k : kFitLevers)
     if (std::find(params.begin(), params.end(), k) == params.end())
       if (const auto it = first->levers.find(k); it != first->levers.end()) g.held[k] = it->second;

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "calibration/inversion.hpp"
 #include "calibration/pchip.hpp"
 #include "db/store.hpp"
 #include "studies/inversion_study.hpp"
@@ -200,4 +201,24 @@ TEST_CASE("Fit levers: a tube scene's eta*, zeta, Navier slip length and pinning
   s["forces"]["laminar_viscosity"]["wall"] = "no_slip";
   l = fit_levers(s);
   CHECK(l.size() == 2);  // the paper's slip length is eta*'s, not a lever of its own
+}
+
+TEST_CASE("Inversion: an exact match without lab sigmas still has an interval", "[inversion]") {
+  // A curve the model reproduces exactly: the reduced-chi^2 scale stops at a
+  // 0.1 deg rms residual instead of making the interval a point.
+  const auto model = [](const dca::calibration::LabPoint& p, const std::vector<double>& x) {
+    return 70.0 + x[0] * 1e3 * p.ca + x[1] * 10 * std::sqrt(p.ca);
+  };
+  std::vector<dca::calibration::LabPoint> lab;
+  for (int k = 0; k < 8; ++k) {
+    const double ca = 1e-3 * std::pow(20.0, k / 7.0);
+    lab.push_back({ca, model({ca, 0, 0, "advancing"}, {0.5, 2.0}), 0.0, "advancing"});
+  }
+  const auto r = dca::calibration::invert_parameters(lab, model, {0, 0}, {1, 4});
+  CHECK(r.value[0] == Approx(0.5).epsilon(1e-3));
+  CHECK(r.misfit < 1e-8);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(r.lo[k] < r.value[k]);
+    CHECK(r.hi[k] > r.value[k]);
+  }
 }
