@@ -355,6 +355,7 @@ def fig_inversion_grid(store, f, r):
         if ver and ok(ver.get("misfit"), (ver.get("values") or {}).get(p)):
             ax.plot([ver["values"][p]], [ver["misfit"]], "gD", label="verification (simulated)")
         ax.set_xlabel(f"{sym} ({unit})")
+        ax.ticklabel_format(axis="x", style="sci", scilimits=(-3, 4))  # a slip length in m
         ax.set_ylabel(f"misfit, {r.get('misfit_units', 'units unknown')}")
         ax.grid(alpha=0.25)
         ax.legend(fontsize=7)
