@@ -19,6 +19,30 @@ namespace {
 // better than that.
 constexpr double kMisfitFloor = 0.01;  // deg^2
 
+// What turns a misfit into chi^2: n with the lab sigmas, else the reduced
+// chi^2 of 1 at the best point with n - d degrees of freedom.
+double chi2_scale(const std::vector<LabPoint>& lab, double best, std::size_t d) {
+  const bool sigmas =
+      std::all_of(lab.begin(), lab.end(), [](const LabPoint& p) { return p.sigma > 0; });
+  const double n = static_cast<double>(lab.size());
+  if (sigmas) return n;
+  return n > static_cast<double>(d) ? (n - static_cast<double>(d)) / std::max(best, kMisfitFloor)
+                                    : n;
+}
+
+// Where chi2 crosses level between a point inside the interval and a bound
+// (the bound itself when the interval reaches it), by bisection.
+template <class Chi2>
+double interval_edge(const Chi2& chi2, double level, double inside, double outside,
+                     int iterations) {
+  if (chi2(outside) <= level) return outside;
+  for (int k = 0; k < iterations; ++k) {
+    const double m = 0.5 * (inside + outside);
+    (chi2(m) <= level ? inside : outside) = m;
+  }
+  return 0.5 * (inside + outside);
+}
+
 }  // namespace
 
 double points_misfit(const std::vector<LabPoint>& lab, const PointModel& model,
@@ -79,24 +103,11 @@ InversionResult invert_parameter(const std::vector<LabPoint>& lab, const CurveMo
   res.misfit = best;
   const double span = value_hi - value_lo;
   res.at_bound = x[0] - value_lo < 1e-6 * span || value_hi - x[0] < 1e-6 * span;
-  // chi^2 = n misfit when the lab gives sigmas; otherwise scale to a reduced
-  // chi^2 of 1 at the best point.
-  const bool sigmas =
-      std::all_of(lab.begin(), lab.end(), [](const LabPoint& p) { return p.sigma > 0; });
-  const double n = static_cast<double>(lab.size());
-  const double scale = sigmas ? n : (n > 1 ? (n - 1) / std::max(best, kMisfitFloor) : n);
+  const double scale = chi2_scale(lab, best, 1);
   const double level = best * scale + 1.0;
   auto chi2 = [&](double e) { return f(e) * scale; };
-  auto edge = [&](double inside, double outside) {
-    if (chi2(outside) <= level) return outside;  // the interval reaches the bound
-    for (int k = 0; k < 60; ++k) {
-      const double m = 0.5 * (inside + outside);
-      (chi2(m) <= level ? inside : outside) = m;
-    }
-    return 0.5 * (inside + outside);
-  };
-  res.lo = edge(x[0], value_lo);
-  res.hi = edge(x[0], value_hi);
+  res.lo = interval_edge(chi2, level, x[0], value_lo, 60);
+  res.hi = interval_edge(chi2, level, x[0], value_hi, 60);
   return res;
 }
 
@@ -188,10 +199,7 @@ MultiInversionResult invert_parameters(const std::vector<LabPoint>& lab, const P
   best = local_min(f, x, lo, hi, std::nullopt);
   res.value = x;
   res.misfit = best;
-  const bool sigmas =
-      std::all_of(lab.begin(), lab.end(), [](const LabPoint& p) { return p.sigma > 0; });
-  const double n = static_cast<double>(lab.size());
-  const double scale = sigmas ? n : (n - static_cast<double>(d)) / std::max(best, kMisfitFloor);
+  const double scale = chi2_scale(lab, best, d);
   const double level = best * scale + 1.0;
   res.lo.resize(d);
   res.hi.resize(d);
@@ -205,16 +213,8 @@ MultiInversionResult invert_parameters(const std::vector<LabPoint>& lab, const P
       y[k] = v;
       return local_min(f, y, lo, hi, k) * scale;
     };
-    auto edge = [&](double inside, double outside) {
-      if (chi2(outside) <= level) return outside;  // the interval reaches the bound
-      for (int it = 0; it < 40; ++it) {
-        const double m = 0.5 * (inside + outside);
-        (chi2(m) <= level ? inside : outside) = m;
-      }
-      return 0.5 * (inside + outside);
-    };
-    res.lo[k] = edge(x[k], lo[k]);
-    res.hi[k] = edge(x[k], hi[k]);
+    res.lo[k] = interval_edge(chi2, level, x[k], lo[k], 40);
+    res.hi[k] = interval_edge(chi2, level, x[k], hi[k], 40);
   }
   return res;
 }

@@ -284,21 +284,26 @@ std::int64_t store_inversion(db::Store& store, const InversionRequest& req, cons
     pm.push_back(finite(calibration::curve_misfit(use, final_model, e)));
   }
   rec_j["profile"] = {{P.name, pe}, {"misfit", pm}};
-  db::ResultRecord rec;
-  rec.kind = "inversion";
-  if (!req.study.empty())
-    if (const auto s = store.study(req.study)) rec.study_id = s->id;
-  rec.result_json = rec_j.dump();
   std::vector<std::int64_t> node_ids;
   for (const auto& n : ref.nodes) node_ids.push_back(n.fit_id);
+  return store_inversion_record(store, req.study, rec_j, node_ids);
+}
+}  // namespace
+
+std::int64_t store_inversion_record(db::Store& store, const std::string& study, const json& record,
+                                    const std::vector<std::int64_t>& fit_ids) {
+  db::ResultRecord rec;
+  rec.kind = "inversion";
+  if (!study.empty())
+    if (const auto s = store.study(study)) rec.study_id = s->id;
+  rec.result_json = record.dump();
   for (const auto& f : store.fits())
-    if (std::find(node_ids.begin(), node_ids.end(), f.id) != node_ids.end())
+    if (std::find(fit_ids.begin(), fit_ids.end(), f.id) != fit_ids.end())
       rec.run_ids.insert(rec.run_ids.end(), f.run_ids.begin(), f.run_ids.end());
   std::sort(rec.run_ids.begin(), rec.run_ids.end());
   rec.run_ids.erase(std::unique(rec.run_ids.begin(), rec.run_ids.end()), rec.run_ids.end());
   return store.store_fit(rec);
 }
-}  // namespace
 
 json ca_coverage(const std::vector<calibration::LabPoint>& use, double fit_lo, double fit_hi) {
   double lab_lo = use.front().ca, lab_hi = use.front().ca;

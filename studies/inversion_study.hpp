@@ -68,6 +68,11 @@ std::vector<calibration::LabPoint> lab_points(const InversionRequest& req);
 // when they do not overlap, flagged "extrapolated" when the lab reaches beyond.
 nlohmann::json ca_coverage(const std::vector<calibration::LabPoint>& use, double fit_lo,
                            double fit_hi);
+// Stores an inversion's record (fits table, kind "inversion"; with the study's
+// id when it names one) linked to the runs of the fits it used.
+std::int64_t store_inversion_record(db::Store& store, const std::string& study,
+                                    const nlohmann::json& record,
+                                    const std::vector<std::int64_t>& fit_ids);
 // The grid procedure (studies/multi_inversion_study.cpp).
 InversionOutcome invert_lab_curve_grid(db::Store& store, const InversionRequest& req,
                                        const InversionWatch& watch);

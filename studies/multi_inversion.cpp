@@ -109,8 +109,9 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
   const auto studies = study_names(study);
   std::optional<FitNode> first;
   std::map<std::string, std::vector<FitNode>> latest;  // per direction, later fits last
+  const auto records = store.fits();
   for (const auto& dir : directions) {
-    for (const auto& rec : store.fits()) {
+    for (const auto& rec : records) {
       auto n = fit_node(store, rec, dir, std::nullopt);
       if (!n || !in_studies(studies, *n)) continue;
       for (const auto& p : params)
@@ -200,8 +201,9 @@ GridSurrogate grid_surrogate(db::Store& store, const std::vector<std::string>& p
 bool fits_record_lever(db::Store& store, const std::string& lever,
                        const std::optional<std::string>& study) {
   const auto studies = study_names(study);
+  const auto records = store.fits();
   for (const char* dir : {"advancing", "receding"})
-    for (const auto& rec : store.fits())
+    for (const auto& rec : records)
       if (const auto n = fit_node(store, rec, dir, std::nullopt);
           n && in_studies(studies, *n) && n->levers.count(lever))
         return true;

@@ -132,20 +132,10 @@ std::int64_t store_grid_inversion(db::Store& store, const InversionRequest& req,
     labj.push_back(
         {{"ca", p.ca}, {"theta_d", p.theta_d}, {"sigma", p.sigma}, {"direction", p.direction}});
   rec_j["lab"] = labj;
-  db::ResultRecord rec;
-  rec.kind = "inversion";
-  if (!req.study.empty())
-    if (const auto s = store.study(req.study)) rec.study_id = s->id;
-  rec.result_json = rec_j.dump();
   std::vector<std::int64_t> ids;
   for (const auto& [dir, nodes] : g.nodes)
     for (const auto& n : nodes) ids.push_back(n.fit_id);
-  for (const auto& f : store.fits())
-    if (std::find(ids.begin(), ids.end(), f.id) != ids.end())
-      rec.run_ids.insert(rec.run_ids.end(), f.run_ids.begin(), f.run_ids.end());
-  std::sort(rec.run_ids.begin(), rec.run_ids.end());
-  rec.run_ids.erase(std::unique(rec.run_ids.begin(), rec.run_ids.end()), rec.run_ids.end());
-  return store.store_fit(rec);
+  return store_inversion_record(store, req.study, rec_j, ids);
 }
 
 }  // namespace
