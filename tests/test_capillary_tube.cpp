@@ -56,6 +56,13 @@ TEST_CASE("TubeProbe: a slit meniscus of known angle is measured back", "[tube]"
     // The near-wall fits see the same circle on a short arc.
     CHECK(m.local_left == Approx(theta).margin(1.0));
     CHECK(m.local_right == Approx(theta).margin(1.0));
+    // The near-wall slope is the arc's at 2.5 L0 from each wall (three
+    // equally spaced points on a circle: its chord over columns 1 to 3).
+    const double w = 48 * L0, th = theta * std::numbers::pi / 180;
+    const double R = w / (2 * std::abs(std::cos(th))), d = w / 2 - 2.5 * L0;
+    const double arc = (theta < 90 ? -1 : 1) * d / std::sqrt(R * R - d * d);
+    CHECK(m.near_slope_left == Approx(arc).margin(0.01));
+    CHECK(m.near_slope_right == Approx(arc).margin(0.01));
     CHECK(m.y_contact_left == Approx(2e-3).margin(0.05 * L0));
     CHECK(m.y_contact_right == Approx(2e-3).margin(0.05 * L0));
   }

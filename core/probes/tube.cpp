@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "core/probes/probe.hpp"
@@ -80,11 +81,10 @@ class TubeProbe final : public Probe<Dim> {
       tr_.push_back(m.theta_right);
       // The near-wall angle of the walls whose fit succeeded (NaN where neither did):
       // one failed side must not hide the other.
-      const bool okl = std::isfinite(m.local_left), okr = std::isfinite(m.local_right);
-      loc_.push_back(okl && okr ? 0.5 * (m.local_left + m.local_right)
-                                : (okl ? m.local_left : m.local_right));
+      loc_.push_back(mean_finite(m.local_left, m.local_right));
       if (v_sub_ > 0) cav_.push_back(ca), vtv_.push_back(vt);
       clv_.push_back(cl_up);  // NaN where no line has a speed yet
+      near_.push_back(mean_finite(m.near_slope_left, m.near_slope_right));
       // Liquid on a wall above the fitted contact line: a film (left when receding).
       film_.push_back(
           std::max(m.y_first_left - m.y_contact_left, m.y_first_right - m.y_contact_right));
@@ -94,6 +94,8 @@ class TubeProbe final : public Probe<Dim> {
                 {"theta_mean", m.ok ? m.theta_mean : kNan},
                 {"local_left", m.local_left},
                 {"local_right", m.local_right},
+                {"near_left", near_angle(m.near_slope_left)},
+                {"near_right", near_angle(m.near_slope_right)},
                 {"y_contact_left", m.ok ? m.y_contact_left : kNan},
                 {"y_contact_right", m.ok ? m.y_contact_right : kNan},
                 {"y_first_left", m.y_first_left},
@@ -151,7 +153,7 @@ class TubeProbe final : public Probe<Dim> {
     auto tail = [k0](std::vector<double>& v) {
       if (k0 > 0 && k0 < v.size()) v.erase(v.begin(), v.begin() + static_cast<long>(k0));
     };
-    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_, &loc_, &clv_}) tail(*v);
+    for (auto* v : {&th_, &tl_, &tr_, &cav_, &vtv_, &film_, &loc_, &clv_, &near_}) tail(*v);
     std::vector<double> loc;
     for (const double v : loc_)
       if (std::isfinite(v)) loc.push_back(v);
@@ -163,6 +165,17 @@ class TubeProbe final : public Probe<Dim> {
     res.summary["theta_left"] = mean_error_autocorrelated(tl_).mean;
     res.summary["theta_right"] = mean_error_autocorrelated(tr_).mean;
     res.summary["theta_local"] = loc.empty() ? kNan : mean_error_autocorrelated(loc).mean;
+    // The near-wall angle from the mean slope (the mean of the angles would
+    // carry the atan's bias from each sample's jumps).
+    std::vector<double> near;
+    for (const double v : near_)
+      if (std::isfinite(v)) near.push_back(v);
+    if (!near.empty()) {
+      const MeanError s = mean_error_autocorrelated(near);
+      res.summary["theta_near"] = near_angle(s.mean);
+      res.summary["theta_near_stderr"] =
+          s.std_error / (1 + s.mean * s.mean) * 180 / std::numbers::pi;
+    }
     // At rest the meniscus angle is the static one.
     if (v_sub_ == 0) res.summary["theta_s"] = e.mean;
     res.summary["samples"] = static_cast<double>(th_.size());
@@ -179,6 +192,12 @@ class TubeProbe final : public Probe<Dim> {
 
  private:
   static constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  // The angle through the liquid of an interface of slope dh/dn at the wall.
+  static double near_angle(double slope) { return 90 + std::atan(slope) * 180 / std::numbers::pi; }
+  static double mean_finite(double a, double b) {
+    const bool oka = std::isfinite(a), okb = std::isfinite(b);
+    return oka && okb ? 0.5 * (a + b) : (oka ? a : b);
+  }
   struct Contact {
     double t, yl, yr;
   };
@@ -198,7 +217,7 @@ class TubeProbe final : public Probe<Dim> {
   double eta_, v_sub_, settle_;
   std::deque<Contact> contacts_;  // within speed_window of the last sample
   // The stable samples (th_t_: their times), which the summary averages.
-  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_, loc_, clv_;
+  std::vector<double> th_, th_t_, tl_, tr_, cav_, vtv_, film_, loc_, clv_, near_;
   std::size_t steady_from_ = 0;  // with stop_window: the summary averages from here
 };
 

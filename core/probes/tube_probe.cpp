@@ -35,6 +35,19 @@ double local_angle(const std::vector<Eigen::Vector2d>& pts, double xw, bool left
   }
 }
 
+// Least-squares slope of the heights of pts against their distance from the
+// wall x = xw.
+double near_slope(const std::vector<Eigen::Vector2d>& pts, double xw) {
+  if (pts.size() < 2) return kNan;
+  double sn = 0, sh = 0, snn = 0, snh = 0;
+  for (const auto& q : pts) {
+    const double n = std::abs(q[0] - xw);
+    sn += n, sh += q[1], snn += n * n, snh += n * q[1];
+  }
+  const double k = static_cast<double>(pts.size()), det = k * snn - sn * sn;
+  return det > 0 ? (k * snh - sn * sh) / det : kNan;
+}
+
 }  // namespace
 
 TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, double L0,
@@ -73,6 +86,8 @@ TubeMeasurement measure_tube(const Particles<2>& p, const TubeProbeSpec& spec, d
   std::vector<Eigen::Vector2d> rl = columns(nb - e - w, nb - e);
   std::reverse(rl.begin(), rl.end());
   m.local_right = local_angle(rl, x_right, false);
+  m.near_slope_left = near_slope(columns(1, 4), x_left);
+  m.near_slope_right = near_slope(columns(nb - 4, nb - 1), x_right);
 
   const std::vector<Eigen::Vector2d> pts = columns(k0, k1);
   m.n = pts.size();

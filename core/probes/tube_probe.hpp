@@ -7,7 +7,12 @@
 // The near-wall angle (theta_local): on each wall a circle through the columns
 // from exclude_layers to exclude_layers + local_width from it (the paper
 // excludes the first three liquid layers), as the sessile probe's near-wall
-// fit. The contact line on each wall is the macroscopic circle's
+// fit. The near-wall slope (near_slope): on each wall the least-squares slope
+// dh/dn of the interface points of columns 1 to 3 (centres 1.5 to 3.5 L0 from
+// the wall) against their distance n from it; linear in the particles'
+// heights, so that the probe can average it over samples before turning it
+// into an angle (90 deg + atan(dh/dn)), which a circle fit on a few jumping
+// points does not allow. The contact line on each wall is the macroscopic circle's
 // intersection with the wall nearest the interface's end there; its speed v_t is
 // the least-squares slope of that height over the samples of the last
 // speed_window seconds, and Ca = eta |v_t| / gamma with gamma from the
@@ -33,8 +38,9 @@ struct TubeMeasurement {
   std::string error;
   double theta_left = 0, theta_right = 0, theta_mean = 0;  // degrees, through the liquid
   double local_left = 0, local_right = 0;  // the near-wall fits (degrees; NaN where they fail)
-  double y_contact_left = 0, y_contact_right = 0;  // contact-line heights (m)
-  double y_apex = 0;                               // the fitted circle's height at mid-channel
+  double near_slope_left = 0, near_slope_right = 0;  // dh/dn at 1.5-3.5 L0 (NaN: < 2 points)
+  double y_contact_left = 0, y_contact_right = 0;    // contact-line heights (m)
+  double y_apex = 0;                                 // the fitted circle's height at mid-channel
   double radius = 0, rms = 0;  // signed radius: > 0 for a meniscus concave up (theta < 90)
   double y_first_left = 0, y_first_right = 0;  // top liquid particle within 1.5 L0 of each wall
   double circle_x = 0, circle_y = 0;           // the fitted circle's centre (m), for figures
