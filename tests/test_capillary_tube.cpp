@@ -156,5 +156,9 @@ TEST_CASE("CapillaryTube: a short run in each direction gives finite samples", "
     CHECK(std::isfinite(r.summary.at("ca")));
     CHECK(r.summary.at("eta_star") == 0.003);
     CHECK(std::isfinite(r.summary.at("film_height")));
+    // The near-wall angle comes from the mean slope: an angle, with its error.
+    CHECK(r.summary.at("theta_near") > 0);
+    CHECK(r.summary.at("theta_near") < 180);
+    CHECK(std::isfinite(r.summary.at("theta_near_stderr")));
   }
 }
