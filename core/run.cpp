@@ -110,7 +110,15 @@ RunResult Simulation<Dim>::run(const ProgressFn& progress) {
   res.warnings = warnings_;
   res.summary["max_mach"] = max_mach_;
   res.summary["max_compression"] = max_compression_;
-  if (steps_ > 0) res.summary["min_dt"] = dt_min_, res.summary["max_dt"] = dt_max_;
+  if (steps_ > 0) {
+    res.summary["min_dt"] = dt_min_, res.summary["max_dt"] = dt_max_;
+    res.summary["mean_dt"] = t_ / static_cast<double>(steps_);
+    if (const long k = dt_bound_[0] + dt_bound_[1] + dt_bound_[2]; k > 0) {
+      res.summary["dt_bound_sound"] = static_cast<double>(dt_bound_[0]) / k;
+      res.summary["dt_bound_force"] = static_cast<double>(dt_bound_[1]) / k;
+      res.summary["dt_bound_viscous"] = static_cast<double>(dt_bound_[2]) / k;
+    }
+  }
   if (scene_.numerics.mass_scaling != 1.0)
     res.summary["mass_scaling"] = scene_.numerics.mass_scaling;
   if (const auto& iv = scene_.forces.interfacial_viscosity) {

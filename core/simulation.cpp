@@ -326,7 +326,13 @@ TimeStepLimits Simulation<Dim>::dt_limits() const {
 template <int Dim>
 bool Simulation<Dim>::step() {
   start_solid_motion();
-  dt_ = scene_.time.dt > 0 ? scene_.time.dt : dt_limits().min();
+  if (scene_.time.dt > 0) {
+    dt_ = scene_.time.dt;
+  } else {
+    const TimeStepLimits lim = dt_limits();
+    dt_ = lim.min();
+    ++dt_bound_[dt_ == lim.sound ? 0 : (dt_ == lim.force ? 1 : 2)];
+  }
   auto t0 = Clock::now();
   const double half = 0.5 * dt_;
   const long n = static_cast<long>(p_.size());

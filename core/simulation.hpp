@@ -2,6 +2,7 @@
 // (Bao et al., arXiv:1804.02770, Eqs. 5-14, 20), kick-drift-kick time stepping.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <variant>
@@ -149,6 +150,9 @@ class Simulation {
   std::vector<std::string> warnings_;
   // Extremes over the steps so far (stability guards and the run's diagnostics).
   double dt_max_ = 0, dt_min_ = kInf, max_mach_ = 0, max_compression_ = 0;
+  // Adaptive steps by the limit that set dt (sound, force, viscous): which CFL
+  // term binds is what a time-step lever has to move.
+  std::array<long, 3> dt_bound_{};
   double mach_now_ = 0, compression_now_ = 0;  // this step's, recorded with each sample
   std::size_t most_compressed_ = 0;
   bool dt_warned_ = false;

@@ -137,3 +137,26 @@ TEST_CASE("Simulation: the first adaptive step respects the force limit", "[cfl]
   CAPTURE(amax0, force_limit, sim.dt());
   CHECK(sim.dt() <= force_limit * (1 + 1e-12));
 }
+
+TEST_CASE("Simulation: a run reports which CFL limit set its steps", "[cfl]") {
+  // The quick droplet's lattice starts under the force limit (above); the
+  // fractions of adaptive steps per limit add up to one, the mean dt lies
+  // between the extremes, and a fixed dt reports no fractions.
+  Scene s = lattice_scene(30);
+  s.forces.artificial_viscosity = dca::core::with_defaults<dca::core::ArtificialViscosity>();
+  s.forces.pair_force = dca::core::PairForce{
+      dca::core::with_defaults<dca::core::TartakovskyPanchenko>(), {5.42e-4, 5.69e-4}};
+  s.time.t_max = 2e-4;
+  const auto r = Simulation<2>(s).run();
+  const auto& m = r.summary;
+  REQUIRE(m.count("dt_bound_force") == 1);
+  CHECK(m.at("dt_bound_sound") + m.at("dt_bound_force") + m.at("dt_bound_viscous") ==
+        Approx(1.0).epsilon(1e-12));
+  CHECK(m.at("dt_bound_force") > 0);
+  CHECK(m.at("mean_dt") >= m.at("min_dt"));
+  CHECK(m.at("mean_dt") <= m.at("max_dt"));
+  s.time.dt = 1e-6;
+  const auto f = Simulation<2>(s).run();
+  CHECK(f.summary.count("dt_bound_force") == 0);
+  CHECK(f.summary.at("mean_dt") == Approx(1e-6).epsilon(1e-9));
+}
