@@ -1,11 +1,13 @@
 // dca study SPEC: a study (or suite of studies) through studies::run_study,
 // locally or as rank 0 of an MPI job; prints the plan or the summary.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "cli/study_display.hpp"
 #include "cli/verbs.hpp"
@@ -32,10 +34,39 @@ void print_plan(const studies::StudyOutcome& o) {
   std::printf("would run: %s\n", o.would_run.how.c_str());
   for (auto it = plan.calibrations.begin(); it != plan.calibrations.end(); ++it)
     std::printf("from the store: %s %s\n", it.key().c_str(), it->dump().c_str());
-  std::printf("%5s %-12s %-7s  %s\n", "run", "hash", "stored", "point");
+  std::printf("%5s %-12s %-7s %10s %9s %10s %9s  %s\n", "run", "hash", "stored", "pred steps",
+              "pred [s]", "steps", "wall [s]", "point");
+  std::vector<double> steps_ratio, wall_ratio;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const auto& c = o.cost[k];
+    const auto [steps, wall] = o.measured[k];
+    char meas[32] = "", pred_steps[24];
+    if (o.stored[k]) std::snprintf(meas, sizeof meas, "%10.0f %9.1f", steps, wall);
+    std::snprintf(pred_steps, sizeof pred_steps, "%s%.0f", c.steady_stop ? "<=" : "", c.steps);
+    if (!c.error.empty()) std::snprintf(pred_steps, sizeof pred_steps, "?");
+    std::printf("%5zu %-12s %-7s %10s %9.1f %20s  %s\n", k + 1,
+                plan.runs[k].hash.substr(0, 12).c_str(), o.stored[k] ? "yes" : "no", pred_steps,
+                c.wall_s, meas, point_text(plan.runs[k].point).c_str());
+    if (o.stored[k] && steps > 0 && wall > 0 && !c.steady_stop && c.error.empty())
+      steps_ratio.push_back(c.steps / steps), wall_ratio.push_back(c.wall_s / wall);
+  }
+  std::printf("predicted: %.0f s for the %zu run(s) to run\n", studies::predicted_wall_s(o),
+              plan.runs.size() - n_stored);
   for (std::size_t k = 0; k < plan.runs.size(); ++k)
-    std::printf("%5zu %-12s %-7s  %s\n", k + 1, plan.runs[k].hash.substr(0, 12).c_str(),
-                o.stored[k] ? "yes" : "no", point_text(plan.runs[k].point).c_str());
+    if (!o.cost[k].error.empty())
+      std::printf("run %zu: no estimate: %s\n", k + 1, o.cost[k].error.c_str());
+  if (!steps_ratio.empty()) {
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const auto [slo, shi] = std::minmax_element(steps_ratio.begin(), steps_ratio.end());
+    const auto [wlo, whi] = std::minmax_element(wall_ratio.begin(), wall_ratio.end());
+    std::printf(
+        "predicted / measured over %zu stored run(s): steps %.2f (%.2f-%.2f), wall %.2f "
+        "(%.2f-%.2f; stored wall times are those of their machine and load)\n",
+        steps_ratio.size(), median(steps_ratio), *slo, *shi, median(wall_ratio), *wlo, *whi);
+  }
 }
 
 void print_report(const studies::StudyOutcome& o, const std::string& db_path) {

@@ -26,6 +26,14 @@ void survey(StudyOutcome& out, db::Store& store, const StudyOptions& opt) {
   }
   out.would_run = choose_parallelism(plan.runs.size() - n_stored, default_cores(), opt.jobs,
                                      opt.threads, particles);
+  // A stored run is predicted at the threads it ran with, so that the two compare.
+  CostModel model;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const auto r = out.stored[k] ? store.find_run(plan.runs[k].hash) : std::nullopt;
+    const int threads = r && r->threads > 0 ? r->threads : out.would_run.threads;
+    out.cost.push_back(model.estimate(plan.runs[k].scene, threads));
+    out.measured.emplace_back(r ? static_cast<double>(r->steps) : 0.0, r ? r->wall_s : 0.0);
+  }
 }
 
 json plan_json(const StudyOutcome& o) {
@@ -34,10 +42,21 @@ json plan_json(const StudyOutcome& o) {
   std::size_t n_stored = 0;
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     n_stored += o.stored[k];
-    runs.push_back({{"index", k + 1},
-                    {"hash", plan.runs[k].hash},
-                    {"stored", static_cast<bool>(o.stored[k])},
-                    {"point", plan.runs[k].point}});
+    const RunCost& c = o.cost[k];
+    json run = {{"index", k + 1},
+                {"hash", plan.runs[k].hash},
+                {"stored", static_cast<bool>(o.stored[k])},
+                {"point", plan.runs[k].point},
+                {"predicted",
+                 {{"t_end", c.t_end},
+                  {"steady_stop", c.steady_stop},
+                  {"dt", c.dt},
+                  {"steps", c.steps},
+                  {"wall_s", c.wall_s}}}};
+    if (!c.error.empty()) run["predicted"] = {{"error", c.error}};
+    if (o.stored[k])
+      run["measured"] = {{"steps", o.measured[k].first}, {"wall_s", o.measured[k].second}};
+    runs.push_back(run);
   }
   json j = {{"study", plan.spec.name},
             {"type", to_string(plan.spec.type)},
@@ -49,6 +68,7 @@ json plan_json(const StudyOutcome& o) {
             {"threads_per_run", o.would_run.threads},
             {"parallel", o.would_run.how},
             {"calibrations", plan.calibrations},
+            {"predicted_wall_s", predicted_wall_s(o)},
             {"runs", runs}};
   if (!plan.spec.cost.empty()) j["cost"] = plan.spec.cost;
   return j;
@@ -87,6 +107,7 @@ json report_json(const StudyOutcome& o, const std::string& db_path) {
             {"unstable", o.unstable},
             {"reused_other_build", rep.reused_other_build},
             {"calibrations", plan.calibrations},
+            {"predicted_wall_s", predicted_wall_s(o)},
             {"runs", runs}};
   if (!rep.calibration.is_null()) {
     j["calibration"] = rep.calibration;
@@ -157,6 +178,15 @@ Suite parse_suite(const json& raw, const std::string& path) {
   s.name = raw.value("name", path);
   for (const auto& f : files) s.steps.push_back(load_study_spec(f));
   return s;
+}
+
+// The runs still to run, spread over the jobs that would run at once (the
+// longest run bounds it from below).
+double predicted_wall_s(const StudyOutcome& o) {
+  double sum = 0, longest = 0;
+  for (std::size_t k = 0; k < o.cost.size(); ++k)
+    if (!o.stored[k]) sum += o.cost[k].wall_s, longest = std::max(longest, o.cost[k].wall_s);
+  return std::max(longest, sum / std::max(1, o.would_run.jobs));
 }
 
 }  // namespace dca::studies

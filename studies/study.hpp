@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "db/store.hpp"
+#include "studies/cost_model.hpp"
 #include "studies/planner.hpp"
 #include "studies/study_progress.hpp"
 #include "studies/study_runner.hpp"
@@ -32,6 +33,11 @@ struct StudyOutcome {
   // plan_only: which planned runs the store holds, and how the rest would run.
   std::vector<bool> stored;
   Parallelism would_run;
+  // Each planned run's predicted cost at would_run's threads, and for a
+  // stored run what it measured (steps, wall_s; 0 where not stored), so that
+  // a plan over a store checks its own predictions.
+  std::vector<RunCost> cost;
+  std::vector<std::pair<double, double>> measured;
   // Otherwise: what was reused and ran.
   StudyReport report;
   std::size_t unstable = 0;  // stored runs (reused or new) that ended unstable
@@ -41,6 +47,10 @@ struct StudyOutcome {
 // the store throws when it fails; a run's own failure is in the report.
 StudyOutcome run_study(const StudySpec& spec, db::Store& store, const StudyOptions& opt = {},
                        const StudyProgressFn& progress = {});
+
+// With plan_only: the predicted wall time of the runs the store does not
+// hold, at the jobs and threads the study would use.
+double predicted_wall_s(const StudyOutcome& o);
 
 // The summary dca study --json prints: planned, reused, ran, failed, each
 // run's status and summary, the calibration; `db_path` as the user named it.

@@ -30,6 +30,13 @@ add_test(NAME "CLI: dca bench refuses an unknown precision"
 set_tests_properties("CLI: dca bench refuses an unknown precision" PROPERTIES
   PASS_REGULAR_EXPRESSION "--precision: allowed double, float")
 
+# dca study --plan predicts each run's steps and wall time, and the study's.
+add_test(NAME "CLI: dca study --plan predicts the runs' cost"
+         COMMAND dca study ${PROJECT_SOURCE_DIR}/studies/presets/tube_friction.json
+                 --db cli_plan_cost.db --plan)
+set_tests_properties("CLI: dca study --plan predicts the runs' cost" PROPERTIES
+  PASS_REGULAR_EXPRESSION "pred steps.*predicted: [0-9]+ s for the 12 run\\(s\\) to run")
+
 # The hard-case stability suite, CI-sized (the full suite: dca selftest --hard,
 # about 10 minutes here; docs/results/reliability.md).
 add_test(NAME "Stability: dca selftest --hard --quick meets every expectation"

@@ -1,0 +1,76 @@
+#include "studies/cost_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "studies/study_runner.hpp"
+
+namespace dca::studies {
+namespace {
+
+// Runs of one group do the same work per step: same particles, neighbours
+// (h / L0, the cut-off) and force forms; the forms' values do not count.
+std::string group_key(const core::Scene& s, int threads) {
+  nlohmann::json forces = core::scene_to_json(s).value("forces", nlohmann::json::object());
+  std::string names;
+  for (auto it = forces.begin(); it != forces.end(); ++it) names += it.key() + ",";
+  return std::to_string(particle_count(s)) + "/" + std::to_string(s.resolution.h_over_L0) + "/" +
+         std::to_string(s.kernel.cutoff_over_h) + "/" + std::to_string(threads) + "/" +
+         std::to_string(static_cast<int>(s.numerics.pair_precision)) + "/" + names;
+}
+
+}  // namespace
+
+RunCost CostModel::estimate(const core::Scene& scene, int threads) {
+  try {
+    return estimate_or_throw(scene, threads);
+  } catch (const std::exception& e) {
+    RunCost c;
+    c.error = e.what();
+    return c;
+  }
+}
+
+RunCost CostModel::estimate_or_throw(const core::Scene& scene, int threads) {
+  core::Scene s = scene;
+  s.threads = std::max(1, threads);
+  s.vtk.every = 0;  // timing steps must not write particle files
+  core::Simulation<2> sim(s);
+  RunCost c;
+  c.t_end = sim.t_end();
+  const auto* tube = s.probe<core::TubeProbeSpec>();
+  c.steady_stop = s.steady.has_value() || (tube && tube->stop_stderr > 0);
+  if (s.time.dt > 0) {
+    c.dt = s.time.dt;
+  } else {
+    const double v = s.substrate ? s.substrate->speed : 0.0;
+    const double sound = s.time.cfl_sound * s.resolution.h() / (s.material.sound_speed + v);
+    c.dt = std::min(sound, sim.dt_limits().viscous);
+  }
+  c.steps = std::min(std::ceil(c.t_end / c.dt), s.time.max_steps);
+  const std::string key = group_key(s, threads);
+  auto it = step_s_.find(key);
+  if (it == step_s_.end()) {
+    // The median step: one slow step (the machine is shared) must not set it.
+    sim.step();  // the first step builds what later steps reuse
+    std::vector<double> w;
+    for (int k = 0; k < kTimedSteps; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (!sim.step()) break;
+      w.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(w.begin(), w.end());
+    it = step_s_.emplace(key, w.empty() ? 0.0 : w[w.size() / 2]).first;
+  }
+  c.step_s = it->second;
+  c.wall_s = c.steps * c.step_s;
+  return c;
+}
+
+}  // namespace dca::studies

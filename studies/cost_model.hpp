@@ -1,0 +1,48 @@
+// What a planned run will cost, before it runs (dca study --plan): its
+// simulated end time, mean time step, steps and wall time.
+//
+// The end time is the engine's own (t_max, or the substrate's end of travel);
+// a probe's steady stop can only end a run earlier, so there it is an upper
+// bound. The time step is the CFL limits without the force term: sound at
+// the substrate's speed, cfl_sound h / (c + v), and the forms' viscous limit.
+// The force limit binds in transients (the lattice start, a contact-line force
+// on a few particles), which the mean over a run mostly does not see: in the
+// friction tube's runs the mean dt is 0.79-0.99 of the sound limit
+// (docs/results/performance.md). The wall time is the steps times the seconds
+// per step (the median of a few steps) at the run's thread count, timed
+// once per group of runs with the same particle count, resolution and force
+// set (the swept values barely change a step's work).
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "core/scene.hpp"
+
+namespace dca::studies {
+
+struct RunCost {
+  double t_end = 0;          // s: when the run stops at the latest
+  bool steady_stop = false;  // a probe may stop it earlier (t_end is then an upper bound)
+  double dt = 0;             // s: the predicted mean time step
+  double steps = 0;          // t_end / dt
+  double step_s = 0;         // wall seconds per step, timed
+  double wall_s = 0;         // steps * step_s
+  std::string error;         // why there is no estimate (the engine refused the scene)
+};
+
+class CostModel {
+ public:
+  // Steps timed per group (after one untimed step); their median counts.
+  static constexpr int kTimedSteps = 5;
+  // Builds the scene's initial state (one force evaluation) for its limits,
+  // and times kTimedSteps steps the first time its group is seen. A scene the
+  // engine refuses gets no estimate (error set, the rest 0), not an exception.
+  RunCost estimate(const core::Scene& scene, int threads);
+
+ private:
+  RunCost estimate_or_throw(const core::Scene& scene, int threads);
+  std::map<std::string, double> step_s_;  // group key -> wall seconds per step
+};
+
+}  // namespace dca::studies

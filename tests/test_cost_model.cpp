@@ -1,0 +1,65 @@
+// The study cost model (studies/cost_model.hpp): what dca study --plan
+// predicts for a run, held against the run itself. Steps are deterministic, so
+// they are checked; wall times are the machine's and only have to exist.
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "core/scene_io/scene_json.hpp"
+#include "core/simulation.hpp"
+#include "studies/cost_model.hpp"
+
+using namespace dca::core;
+using dca::studies::CostModel;
+using dca::studies::RunCost;
+
+namespace {
+
+// CI-sized (the capillary-tube test's short run); `more` is applied last.
+Scene short_tube(const std::vector<std::string>& more) {
+  std::vector<std::string> sets{"substrate.speed=0.13", "substrate.settle=3e-4", "substrate.ramp=0",
+                                "substrate.travel=1.5e-4", "probes.tube.skip_travel=0"};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return load_scene(DCA_SOURCE_DIR "/scenes/capillary_tube_friction.json", sets);
+}
+
+}  // namespace
+
+TEST_CASE("CostModel: a tube run's end time and steps are predicted", "[study][plan]") {
+  const Scene s = short_tube({});
+  CostModel model;
+  const RunCost c = model.estimate(s, 1);
+  Simulation<2> sim(s);
+  CHECK(c.t_end == sim.t_end());
+  CHECK_FALSE(c.steady_stop);
+  const RunResult r = sim.run();
+  REQUIRE(r.reason == Termination::time_limit);
+  // The sound limit at the substrate's speed: within 30 % of the run's steps
+  // (the bound for the plan's time), here within 10 %.
+  CAPTURE(c.steps, r.steps, c.dt);
+  CHECK(c.steps == Approx(static_cast<double>(r.steps)).epsilon(0.1));
+  CHECK(c.step_s > 0);
+  CHECK(c.wall_s == Approx(c.steps * c.step_s));
+  // A second run of the same group reuses the timing; a faster substrate
+  // ends sooner and takes fewer steps.
+  const RunCost f = model.estimate(short_tube({"substrate.speed=0.26"}), 1);
+  CHECK(f.step_s == c.step_s);
+  CHECK(f.t_end < c.t_end);
+  CHECK(f.steps < c.steps);
+}
+
+TEST_CASE("CostModel: a steady stop makes the end time an upper bound", "[study][plan]") {
+  CostModel model;
+  CHECK(model.estimate(short_tube({"probes.tube.stop_stderr=0.5"}), 1).steady_stop);
+  const RunCost fixed = model.estimate(short_tube({"time.dt=2e-6"}), 1);
+  CHECK(fixed.dt == 2e-6);
+  CHECK(fixed.steps == Approx(fixed.t_end / 2e-6).margin(1));
+}
+
+TEST_CASE("CostModel: a scene the engine refuses gets no estimate, not an exception",
+          "[study][plan]") {
+  CostModel model;
+  const RunCost c = model.estimate(short_tube({"time.dt=1e-3"}), 1);  // far above the CFL limit
+  CHECK_FALSE(c.error.empty());
+  CHECK(c.wall_s == 0);
+}
