@@ -5,13 +5,13 @@
 // a probe's steady stop can only end a run earlier, so there it is an upper
 // bound. The time step is the CFL limits without the force term: sound at
 // the substrate's speed, cfl_sound h / (c + v), and the forms' viscous limit.
-// The force limit binds in transients (the lattice start, a contact-line force
-// on a few particles), which the mean over a run mostly does not see: in the
-// friction tube's runs the mean dt is 0.79-0.99 of the sound limit
-// (docs/results/performance.md). The wall time is the steps times the seconds
-// per step (the median of a few steps) at the run's thread count, timed
-// once per group of runs with the same particle count, resolution and force
-// set (the swept values barely change a step's work).
+// Sound sets 96-100 % of the steps of the droplets and tubes measured; the
+// force limit binds in transients and where a contact-line force acts on a
+// receding film (92 % of the steps at zeta 1.2, 40 mm/s), and such runs take
+// up to 5x the predicted steps (docs/results/speed.md). The wall time is the
+// steps times the seconds per step (the median of a few steps) at the run's
+// thread count, timed once per group of runs with the same particle count,
+// resolution and force set (the swept values barely change a step's work).
 #pragma once
 
 #include <map>
