@@ -50,8 +50,10 @@ void print_plan(const studies::StudyOutcome& o) {
     if (o.stored[k] && steps > 0 && wall > 0 && !c.steady_stop && c.error.empty())
       steps_ratio.push_back(c.steps / steps), wall_ratio.push_back(c.wall_s / wall);
   }
-  std::printf("predicted: %.0f s for the %zu run(s) to run\n", studies::predicted_wall_s(o),
-              plan.runs.size() - n_stored);
+  bool bound = false;  // a steady stop may end a run to run sooner
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) bound |= !o.stored[k] && o.cost[k].steady_stop;
+  std::printf("predicted: %s%.0f s for the %zu run(s) to run\n", bound ? "at most " : "",
+              studies::predicted_wall_s(o), plan.runs.size() - n_stored);
   for (std::size_t k = 0; k < plan.runs.size(); ++k)
     if (!o.cost[k].error.empty())
       std::printf("run %zu: no estimate: %s\n", k + 1, o.cost[k].error.c_str());

@@ -15,14 +15,14 @@ namespace dca::studies {
 namespace {
 
 // Runs of one group do the same work per step: same particles, neighbours
-// (h / L0, the cut-off) and force forms; the forms' values do not count.
+// (h / L0, the cut-off), precision and forces. The forces' values count too:
+// a form whose value is zero is left out of the loop (eta* = 0 runs a tube
+// step 2.5x faster than eta* = 0.003), which names alone would not tell.
 std::string group_key(const core::Scene& s, int threads) {
-  nlohmann::json forces = core::scene_to_json(s).value("forces", nlohmann::json::object());
-  std::string names;
-  for (auto it = forces.begin(); it != forces.end(); ++it) names += it.key() + ",";
+  const nlohmann::json forces = core::scene_to_json(s).value("forces", nlohmann::json::object());
   return std::to_string(particle_count(s)) + "/" + std::to_string(s.resolution.h_over_L0) + "/" +
          std::to_string(s.kernel.cutoff_over_h) + "/" + std::to_string(threads) + "/" +
-         std::to_string(static_cast<int>(s.numerics.pair_precision)) + "/" + names;
+         std::to_string(static_cast<int>(s.numerics.pair_precision)) + "/" + forces.dump();
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 // up to 5x the predicted steps (docs/results/speed.md). The wall time is the
 // steps times the seconds per step (the median of a few steps) at the run's
 // thread count, timed once per group of runs with the same particle count,
-// resolution and force set (the swept values barely change a step's work).
+// resolution and forces (the substrate's speed or a seed do not change a
+// step's work; a force's value may).
 #pragma once
 
 #include <map>

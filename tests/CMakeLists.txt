@@ -35,7 +35,7 @@ add_test(NAME "CLI: dca study --plan predicts the runs' cost"
          COMMAND dca study ${PROJECT_SOURCE_DIR}/studies/presets/tube_friction.json
                  --db cli_plan_cost.db --plan)
 set_tests_properties("CLI: dca study --plan predicts the runs' cost" PROPERTIES
-  PASS_REGULAR_EXPRESSION "pred steps.*predicted: [0-9]+ s for the 12 run\\(s\\) to run")
+  PASS_REGULAR_EXPRESSION "pred steps.*predicted: (at most )?[0-9]+ s for the 12 run\\(s\\) to run")
 
 # The hard-case stability suite, CI-sized (the full suite: dca selftest --hard,
 # about 10 minutes here; docs/results/reliability.md).
