@@ -37,8 +37,10 @@ void print_plan(const studies::StudyOutcome& o) {
   std::printf("%5s %-12s %-7s %10s %9s %10s %9s  %s\n", "run", "hash", "stored", "pred steps",
               "pred [s]", "steps", "wall [s]", "point");
   std::vector<double> steps_ratio, wall_ratio;
+  bool bound = false;  // a steady stop may end a run still to run sooner
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const auto& c = o.cost[k];
+    bound |= !o.stored[k] && c.steady_stop;
     const auto [steps, wall] = o.measured[k];
     char meas[32] = "", pred_steps[24];
     if (o.stored[k]) std::snprintf(meas, sizeof meas, "%10.0f %9.1f", steps, wall);
@@ -50,8 +52,6 @@ void print_plan(const studies::StudyOutcome& o) {
     if (o.stored[k] && steps > 0 && wall > 0 && !c.steady_stop && c.error.empty())
       steps_ratio.push_back(c.steps / steps), wall_ratio.push_back(c.wall_s / wall);
   }
-  bool bound = false;  // a steady stop may end a run to run sooner
-  for (std::size_t k = 0; k < plan.runs.size(); ++k) bound |= !o.stored[k] && o.cost[k].steady_stop;
   std::printf("predicted: %s%.0f s for the %zu run(s) to run\n", bound ? "at most " : "",
               studies::predicted_wall_s(o), plan.runs.size() - n_stored);
   for (std::size_t k = 0; k < plan.runs.size(); ++k)
