@@ -19,7 +19,7 @@ struct Particles {
   std::vector<double> m;          // mass (kg per unit depth in 2D)
   std::vector<double> rho;        // summation density (kg/m^Dim)
   std::vector<double> p;          // EOS pressure (Pa)
-  std::vector<double> p_vir;      // pair-force virial pressure (Pa), filled by probes on demand
+  std::vector<double> p_vir;      // pair-force virial pressure (Pa): the droplet probe's bulk only
   std::vector<double> ksum;       // kernel sum sum_j (m_j/rho_j) W_ij, filled by probes on demand
   std::vector<Phase> phase;       // liquid or solid
   std::vector<std::uint32_t> id;  // original index, stable across sorts

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "core/cell_list.hpp"
 #include "core/contact_lines.hpp"
@@ -102,7 +103,7 @@ class Simulation {
   void pair_loops(PackedParticles<Dim, Real>& q, bool density);
   int threads() const;
   void start_solid_motion();
-  void compute_virial_pressure();
+  void compute_virial_pressure(const std::vector<std::uint32_t>& which);
   V liquid_centroid() const;
   void compute_kernel_sum();
   template <class Weight>

@@ -22,19 +22,22 @@ Spec spec_or_default(const Scene& scene) {
 
 }  // namespace
 
+// Only for the particles in `which`: a pair loop of its own, as costly as a
+// step's for all particles (the probe's 2.2 ms a sample on the quick drop).
 template <int Dim>
-void Simulation<Dim>::compute_virial_pressure() {
+void Simulation<Dim>::compute_virial_pressure(const std::vector<std::uint32_t>& which) {
   std::visit(
       [&](const auto& law) {
         using Law = std::decay_t<decltype(law)>;
-        const long n = static_cast<long>(p_.size());
+        const long n = static_cast<long>(which.size());
         if constexpr (!Law::enabled) {
-          for (long i = 0; i < n; ++i) p_.p_vir[i] = 0;
+          for (long k = 0; k < n; ++k) p_.p_vir[which[k]] = 0;
         } else {
           const double rf2 = law.range() * law.range();
 #pragma omp parallel for schedule(static) \
     num_threads(scene_.threads ? scene_.threads : omp_get_max_threads())
-          for (long i = 0; i < n; ++i) {
+          for (long k = 0; k < n; ++k) {
+            const std::uint32_t i = which[k];
             const V xi = p_.x[i];
             double w = 0;
             cells_.for_each_range(xi, [&](std::uint32_t b, std::uint32_t e, const V& xs) {
@@ -65,10 +68,11 @@ double Simulation<Dim>::neighbours_mean() {
 
 template <int Dim>
 DropletMeasurement Simulation<Dim>::measure_droplet() {
-  compute_virial_pressure();
   const auto* spec = scene_.probe<DropletProbeSpec>();
   const double margin = spec ? spec->bulk_margin_over_h * h_ : 3 * h_;
-  return dca::core::measure_droplet<Dim>(p_, margin, scene_.resolution.L0);
+  const DropletBulk<Dim> bulk = droplet_bulk<Dim>(p_, margin);
+  compute_virial_pressure(bulk.bulk);
+  return dca::core::measure_droplet<Dim>(p_, bulk, scene_.resolution.L0);
 }
 
 // The probes find their walls relative to the liquid's centre of mass.
@@ -167,7 +171,7 @@ void Simulation<Dim>::write_vtk(const std::string& path) const {
 }
 
 // The rest of Simulation<2> is instantiated in simulation.cpp.
-template void Simulation<2>::compute_virial_pressure();
+template void Simulation<2>::compute_virial_pressure(const std::vector<std::uint32_t>&);
 template double Simulation<2>::neighbours_mean();
 template DropletMeasurement Simulation<2>::measure_droplet();
 template SessileMeasurement Simulation<2>::measure_sessile();
