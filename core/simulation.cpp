@@ -311,10 +311,15 @@ void Simulation<Dim>::compute_pressure() {
 }
 
 template <int Dim>
+double Simulation<Dim>::sound_dt(double v) const {
+  return scene_.time.cfl_sound * h_ / (eos_.c + v);
+}
+
+template <int Dim>
 TimeStepLimits Simulation<Dim>::dt_limits() const {
   const auto& ts = scene_.time;
   TimeStepLimits lim;
-  lim.sound = ts.cfl_sound * h_ / (eos_.c + v_max_);
+  lim.sound = sound_dt(v_max_);
   lim.force = a_max_ > 0 ? ts.cfl_force * std::sqrt(h_ / a_max_) : kInf;
   lim.viscous = kInf;
   for_each_form(forces_, [&](const auto& f) {

@@ -59,6 +59,9 @@ class Simulation {
   long steps() const { return steps_; }
   double dt() const { return dt_; }
   TimeStepLimits dt_limits() const;
+  // The sound limit cfl_sound h / (c + v) at a speed v, with the run's c (the
+  // mass-scaled one): dt_limits' at v = V_max, the cost model's at the wall's.
+  double sound_dt(double v) const;
   const Particles<Dim>& particles() const { return p_; }
   // Each solid's wall normal and depth, where a wall model needs them (else empty).
   const WallFrames<Dim>& wall_frames() const { return wall_frames_; }

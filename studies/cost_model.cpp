@@ -49,9 +49,7 @@ RunCost CostModel::estimate_or_throw(const core::Scene& scene, int threads) {
   if (s.time.dt > 0) {
     c.dt = s.time.dt;
   } else {
-    const double v = s.substrate ? s.substrate->speed : 0.0;
-    const double sound = s.time.cfl_sound * s.resolution.h() / (s.material.sound_speed + v);
-    c.dt = std::min(sound, sim.dt_limits().viscous);
+    c.dt = std::min(sim.sound_dt(s.substrate ? s.substrate->speed : 0.0), sim.dt_limits().viscous);
   }
   c.steps = std::min(std::ceil(c.t_end / c.dt), s.time.max_steps);
   const std::string key = group_key(s, threads);

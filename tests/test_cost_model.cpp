@@ -48,9 +48,13 @@ TEST_CASE("CostModel: a tube run's end time and steps are predicted", "[study][p
   CHECK(f.steps < c.steps);
 }
 
-TEST_CASE("CostModel: a steady stop makes the end time an upper bound", "[study][plan]") {
+TEST_CASE("CostModel: steady stops, inertia scaling and a fixed dt", "[study][plan]") {
   CostModel model;
   CHECK(model.estimate(short_tube({"probes.tube.stop_stderr=0.5"}), 1).steady_stop);
+  // Inertia scaling k = 4 halves the sound speed the run uses (3 -> 1.5 m/s):
+  // cfl_sound h / (c / 2 + v) at the substrate's 0.13 m/s, h = 75 um.
+  CHECK(model.estimate(short_tube({"numerics.mass_scaling=4"}), 1).dt ==
+        Approx(0.25 * 75e-6 / (1.5 + 0.13)).epsilon(1e-9));
   const RunCost fixed = model.estimate(short_tube({"time.dt=2e-6"}), 1);
   CHECK(fixed.dt == 2e-6);
   CHECK(fixed.steps == Approx(fixed.t_end / 2e-6).margin(1));

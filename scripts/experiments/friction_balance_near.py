@@ -92,7 +92,7 @@ def main():
         td, tn = st["theta_d"], st["theta_near"]
         line = (f"{d[:3]}  {zeta:4.2f}  {speed:.3f}  {st['n']}  {td[0]:6.2f} +- {td[1]:4.2f}"
                 f"  {tn[0]:6.2f} +- {tn[1]:4.2f}")
-        base = stats.get((0.0, speed, d)) or stats.get((0, speed, d))
+        base = stats.get((0.0, speed, d))
         if zeta == 0 or "cl_v" not in st:
             print(line)
             continue
