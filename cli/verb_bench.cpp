@@ -58,7 +58,8 @@ double resident_bytes() {
 
 // The scene at about `target` particles. The droplet is a square block of
 // side sqrt(N); the tube keeps its geometry and refines L0 by an integer
-// factor (N grows as its square), so its sizes are 7136 x k^2.
+// factor k (N grows as its square, so its sizes are 7136 x k^2) with the pair
+// force's strengths divided by k.
 Scene sized_scene(const std::string& which, double target, const std::vector<std::string>& sets) {
   const std::string dir = std::string(DCA_SOURCE_DIR) + "/scenes/";
   if (which == "droplet") {
@@ -76,6 +77,14 @@ Scene sized_scene(const std::string& which, double target, const std::vector<std
     const double n0 = 7136;
     const int k = std::max(1, static_cast<int>(std::lround(std::sqrt(target / n0))));
     s.resolution.L0 /= k;
+    // The pair force's gamma scales as alpha / L0 (mean field: n^2 alpha times
+    // the law's r^3 moment, n = 1/L0^2), so alpha / k keeps the liquid's gamma
+    // and the walls' wetting; at a fixed alpha the accelerations grow as k^3
+    // and the tube at k = 4 (1.1e5 particles) blows up within three steps.
+    if (s.forces.pair_force) {
+      s.forces.pair_force->strengths.alpha1 /= k;
+      s.forces.pair_force->strengths.alpha2 /= k;
+    }
     for (auto& b : s.blocks)
       for (int d = 0; d < 2; ++d) b.cells[d] *= k;
     return s;

@@ -76,13 +76,28 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
   }
 }
 
-// Whether form G contributes in cells of class kSolids.
-template <bool kSolids, class G>
+// The pair loop of a particle is compiled at one of three levels, by how near
+// the solids are (force_loop_forms below):
+//  kFar:       no solid within the cell's reach (the longest of any form's wall
+//              terms): the forms that act only against solids and the wall
+//              branches of the others are compiled out;
+//  kSolidCell: a solid within the cell's reach, but none within the reach of
+//              the solid-only forms (wall repulsion, interfacial force) of this
+//              particle: those are compiled out, the others' wall branches kept;
+//  kSolidNear: every form.
+// A form is left out only where it contributes exactly zero, so the level
+// changes the cost of a particle's loop and its result only at round-off: each
+// level is compiled on its own, and the compiler's contractions of the other
+// sums differ between them (about 1e-14 relative in an acceleration).
+inline constexpr int kFar = 0, kSolidCell = 1, kSolidNear = 2;
+
+// Whether form G contributes at level kLevel.
+template <int kLevel, class G>
 constexpr bool form_on() {
   if constexpr (!G::enabled)
     return false;
   else
-    return kSolids || !solid_only<G>();
+    return kLevel == kSolidNear || !solid_only<G>();
 }
 
 // A form with its per-particle value (begin(i), or NoLocal).
@@ -91,34 +106,34 @@ struct Bound {
   const G& f;
   L l;
 };
-template <bool kSolids, class G, class I>
+template <int kLevel, class G, class I>
 DCA_INLINE auto bind_form(const G& g, const I& i) {
-  if constexpr (form_on<kSolids, G>() && requires { g.begin(i); })
+  if constexpr (form_on<kLevel, G>() && requires { g.begin(i); })
     return Bound<G, decltype(g.begin(i))>{g, g.begin(i)};
   else
     return Bound<G, NoLocal>{g, NoLocal{}};
 }
 
-template <bool kSolids, class G, class I>
-using BoundOf = decltype(bind_form<kSolids>(std::declval<const G&>(), std::declval<const I&>()));
+template <int kLevel, class G, class I>
+using BoundOf = decltype(bind_form<kLevel>(std::declval<const G&>(), std::declval<const I&>()));
 
 // Whether an enabled form has a v_ij term or per-pair sums (checked only for
-// forms on in this cell class: the terms are templates of the per-particle value).
-template <bool kSolids, class G, class I, class P>
+// forms on at this level: the terms are templates of the per-particle value).
+template <int kLevel, class G, class I, class P>
 constexpr bool has_dv_term() {
-  if constexpr (!form_on<kSolids, G>())
+  if constexpr (!form_on<kLevel, G>())
     return false;
   else
-    return requires(const BoundOf<kSolids, G, I>& b, const P& p) {
+    return requires(const BoundOf<kLevel, G, I>& b, const P& p) {
       b.f.dv_term(p, b.l);
     };
 }
-template <bool kSolids, class G, class I, class P>
+template <int kLevel, class G, class I, class P>
 constexpr bool accumulates() {
-  if constexpr (!form_on<kSolids, G>())
+  if constexpr (!form_on<kLevel, G>())
     return false;
   else
-    return requires(const BoundOf<kSolids, G, I>& b, const P& p) {
+    return requires(const BoundOf<kLevel, G, I>& b, const P& p) {
       b.f.accumulate(p, b.l);
     };
 }
@@ -133,98 +148,223 @@ constexpr std::size_t first_true(const std::array<bool, N>& a) {
 // The fold's steps for one bound form, inlined into the vectorised loop (a call
 // left in it would stop the vectoriser, and the inliner's budget runs out in
 // a unit of a few hundred instantiations).
-template <bool kSolids, class B, class P, class R>
+template <int kLevel, class B, class P, class R>
 DCA_INLINE void add_kernel_terms(const B& b, const P& p, R& sp, R& fv) {
   using G = std::decay_t<decltype(b.f)>;
-  if constexpr (form_on<kSolids, G>()) {
+  if constexpr (form_on<kLevel, G>()) {
     if constexpr (requires { b.f.kernel_term(p, b.l); }) sp += b.f.kernel_term(p, b.l);
     if constexpr (requires { b.f.dv_term(p, b.l); }) fv += b.f.dv_term(p, b.l);
   }
 }
-template <bool kSolids, class B, class P, class R>
+template <int kLevel, class B, class P, class R>
 DCA_INLINE void add_dx_term(const B& b, const P& p, R& fx) {
   using G = std::decay_t<decltype(b.f)>;
-  if constexpr (form_on<kSolids, G>()) {
+  if constexpr (form_on<kLevel, G>()) {
     if constexpr (requires { b.f.dx_term(p, b.l); }) fx += b.f.dx_term(p, b.l);
   }
 }
-template <bool kSolids, class B, class I, class A, class V>
+template <int kLevel, class B, class I, class A, class V>
 DCA_INLINE void finish_form(const B& b, const I& it, const A& total, V& acc) {
   using G = std::decay_t<decltype(b.f)>;
-  if constexpr (form_on<kSolids, G>()) {
+  if constexpr (form_on<kLevel, G>()) {
     if constexpr (requires { b.f.finish(it, b.l, total, acc); }) b.f.finish(it, b.l, total, acc);
   }
 }
-template <bool kSolids, class T, class P, class R, std::size_t... K>
+template <int kLevel, class T, class P, class R, std::size_t... K>
 DCA_INLINE void kernel_terms(const T& bound, const P& p, R& sp, R& fv, std::index_sequence<K...>) {
-  (add_kernel_terms<kSolids>(std::get<K>(bound), p, sp, fv), ...);
+  (add_kernel_terms<kLevel>(std::get<K>(bound), p, sp, fv), ...);
 }
-template <bool kSolids, class T, class P, class R, std::size_t... K>
+template <int kLevel, class T, class P, class R, std::size_t... K>
 DCA_INLINE void dx_terms(const T& bound, const P& p, R& fx, std::index_sequence<K...>) {
-  (add_dx_term<kSolids>(std::get<K>(bound), p, fx), ...);
+  (add_dx_term<kLevel>(std::get<K>(bound), p, fx), ...);
 }
-template <bool kSolids, class T, class I, class A, class V, std::size_t... K>
+template <int kLevel, class T, class I, class A, class V, std::size_t... K>
 DCA_INLINE void finish_forms(const T& bound, const I& it, const A& total, V& acc,
                              std::index_sequence<K...>) {
-  (finish_form<kSolids>(std::get<K>(bound), it, total, acc), ...);
+  (finish_form<kLevel>(std::get<K>(bound), it, total, acc), ...);
 }
 
 // den = the form's denominator, for the form that shares one with 1/r.
-template <bool kSolids, class G, class R>
+template <int kLevel, class G, class R>
 DCA_INLINE void set_denominator(R& den, R r2, R h, R rhobar) {
-  if constexpr (form_on<kSolids, G>() && shared_denominator<G>())
+  if constexpr (form_on<kLevel, G>() && shared_denominator<G>())
     den = G::denominator(r2, h, rhobar);
 }
 
-// The cells `list`; kSolids = false compiles out the forms that act only
-// against solids (wall repulsion, interfacial force) and the mirrored pressure,
-// for cells with no solid within their reach. The order of every sum below is
-// the order of the results' bits: the kernel coefficient s (pressure, then
+// What a particle's pair loop reads: the packed arrays and the kernel's constants.
+template <int Dim, class Real>
+struct LoopData {
+  const Real *X0, *X1, *X2, *V0, *V1, *V2, *M, *RHO, *PR, *PW, *SOL, *WN0, *WN1, *WN2, *WD;
+  Real rk2, ih2, gw_scale, c1, h;
+  LoopData(const PackedParticles<Dim, Real>& q, const PairLoopSetup& s)
+      : X0(q.x[0].data()),
+        X1(q.x[1].data()),
+        X2(q.x[Dim - 1].data()),
+        V0(q.v[0].data()),
+        V1(q.v[1].data()),
+        V2(q.v[Dim - 1].data()),
+        M(q.m.data()),
+        RHO(q.rho.data()),
+        PR(q.pr.data()),
+        PW(q.pw.data()),
+        SOL(q.solid.data()),
+        WN0(q.wn[0].data()),
+        WN1(q.wn[1].data()),
+        WN2(q.wn[Dim - 1].data()),
+        WD(q.wd.data()),
+        rk2(Real(s.support * s.support)),
+        ih2(Real(1.0 / (s.h * s.h))),
+        gw_scale(Real(-2.0 * s.sigma / (s.h * s.h))),  // grad W = gw_scale (e^{..} - c1) dx
+        c1(Real(s.shift1)),
+        h(Real(s.h)) {}
+};
+
+// Liquid particle i's acceleration from the pairs of its cell's neighbour
+// ranges, with the forms of level kLevel. The order of every sum below is the
+// order of the results' bits: the kernel coefficient s (pressure, then
 // artificial viscosity), fx = -m_j s grad W + the x_ij terms in list order,
 // a += fx x_ij + fv v_ij, then each form's finish in list order.
-template <int Dim, class Real, bool kSolids, class... F>
-void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
-                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s,
-                 std::vector<Vec<Dim>>& acc_out, const F&... forms) {
+template <int Dim, class Real, int kLevel, class... F>
+Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& ranges, int nr,
+                        const LoopData<Dim, Real>& d, const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
-  constexpr bool kSharedVx = ((form_on<kSolids, F>() && reads_vx<F>()) || ...);
-  constexpr bool kWallFrame = kSolids && ((form_on<kSolids, F>() && needs_wall_frame<F>()) || ...);
-  using P = PairTerms<Real, kSolids, kSharedVx>;
+  constexpr bool kSharedVx = ((form_on<kLevel, F>() && reads_vx<F>()) || ...);
+  constexpr bool kWallFrame =
+      kLevel >= kSolidCell && ((form_on<kLevel, F>() && needs_wall_frame<F>()) || ...);
+  using P = PairTerms<Real, (kLevel >= kSolidCell), kSharedVx>;
   using I = ParticleTerms<Real>;
   // What the enabled forms need from the pair context, and whether any
   // contributes to v_ij (else fv stays the literal 0 of a loop without).
-  constexpr bool kInvR = ((form_on<kSolids, F>() && needs_inv_r<F>()) || ...);
-  constexpr bool kDen = ((form_on<kSolids, F>() && shared_denominator<F>()) || ...);
-  constexpr bool kDv = (has_dv_term<kSolids, F, I, P>() || ...);
+  constexpr bool kInvR = ((form_on<kLevel, F>() && needs_inv_r<F>()) || ...);
+  constexpr bool kDen = ((form_on<kLevel, F>() && shared_denominator<F>()) || ...);
+  constexpr bool kDv = (has_dv_term<kLevel, F, I, P>() || ...);
   // One form at most fills the fixed accumulator slots (x0..x3, xm below): kAcc.
-  constexpr std::array<bool, sizeof...(F)> kAccumulates{accumulates<kSolids, F, I, P>()...};
+  constexpr std::array<bool, sizeof...(F)> kAccumulates{accumulates<kLevel, F, I, P>()...};
   constexpr std::size_t kAcc = first_true(kAccumulates);
   static_assert(std::count(kAccumulates.begin(), kAccumulates.end(), true) <= 1,
                 "two forms accumulate: give the pair loop more slots");
-  constexpr int kDenForms = ((form_on<kSolids, F>() && shared_denominator<F>()) + ...);
+  constexpr int kDenForms = ((form_on<kLevel, F>() && shared_denominator<F>()) + ...);
   static_assert(kDenForms <= 1, "one shared denominator per pair");
 
   constexpr auto kForms = std::index_sequence_for<F...>{};
-  const Real rk2 = Real(s.support * s.support), ih2 = Real(1.0 / (s.h * s.h));
-  const Real gw_scale = Real(-2.0 * s.sigma / (s.h * s.h));  // grad W = gw_scale (e^{..} - c1) dx
-  const Real c1 = Real(s.shift1);
-  const Real h = Real(s.h);
   constexpr Real kBig = std::numeric_limits<Real>::max();
+  const Real rk2 = d.rk2, ih2 = d.ih2, gw_scale = d.gw_scale, c1 = d.c1, h = d.h;
+  const Real *X0 = d.X0, *X1 = d.X1, *X2 = d.X2, *V0 = d.V0, *V1 = d.V1, *V2 = d.V2;
+  const Real *M = d.M, *RHO = d.RHO, *PR = d.PR, *SOL = d.SOL;
+  const Real *WN0 = d.WN0, *WN1 = d.WN1, *WN2 = d.WN2, *WD = d.WD;
+  const Real xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
+  const Real vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
+  const Real mi = M[i], inv_mi = Real(1) / mi, rhoi = RHO[i], pri = PR[i], pwi = d.PW[i];
+  const I it{mi, inv_mi, rhoi, pri, pwi};
+  const auto bound = std::tuple{bind_form<kLevel>(forms, it)...};
+  Real a0 = 0, a1s = 0, a2s = 0;        // accelerations
+  Real x0 = 0, x1 = 0, x2 = 0, x3 = 0;  // a form's sums (accumulate)
+  Real xm = kBig;                       // ... and its minimum
+  for (int r = 0; r < nr; ++r) {
+    // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
+    // for wrap-around and gathers where it could load contiguously. The range
+    // is rounded up to whole vectors; lanes past its end are masked (j < e).
+    const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
+    const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
+#pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
+    for (long j = b; j < e_pad; ++j) {
+      const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
+      const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
+      const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+      const bool other = (j < e) & (r2 > Real(0));
+      const Real sj = SOL[j], mj = M[j];
+      const Real dv0 = vi0 - V0[j], dv1 = vi1 - V1[j];
+      const Real dv2 = Dim > 2 ? vi2 - V2[j] : Real(0);
+      const Real gw = gw_scale * (fast_exp(-r2 * ih2) - c1);
+      // Shared quantities, computed once for the forms that need them: one
+      // division for the pair force's 1/r and the artificial viscosity's
+      // denominator (divisions are the slowest vector instructions here).
+      const Real rhobar = Real(0.5) * (rhoi + RHO[j]);
+      Real r = 0, inv_r = 0, inv_den = 0;
+      if constexpr (kInvR) r = std::sqrt(r2);
+      Real den = 0;
+      (set_denominator<kLevel, F>(den, r2, h, rhobar), ...);
+      if constexpr (kInvR && kDen) {
+        const Real inv = Real(1) / (r * den);
+        inv_r = inv * den, inv_den = inv * r;
+      } else if constexpr (kInvR) {
+        inv_r = Real(1) / r;
+      } else if constexpr (kDen) {
+        inv_den = Real(1) / den;
+      }
+      Real wn0 = 0, wn1 = 0, wn2 = 0, wd = 0;
+      if constexpr (kWallFrame) {
+        wn0 = WN0[j], wn1 = WN1[j], wd = WD[j];
+        if constexpr (Dim > 2) wn2 = WN2[j];
+      }
+      const P p{mi, inv_mi, rhoi,  pri, pwi, dx0,    dx1, dx2,   r2,      dv0, dv1, dv2, other, sj,
+                mj, RHO[j], PR[j], gw,  h,   rhobar, r,   inv_r, inv_den, wn0, wn1, wn2, wd};
+      // -0 + x is x exactly (and folds away), so the first term sets s.
+      Real sp = Real(-0.0), fv = kDv ? Real(-0.0) : Real(0);
+      kernel_terms<kLevel>(bound, p, sp, fv, kForms);
+      const bool in_k = other & (r2 < rk2);      // & not &&: no branch in the loop
+      Real fx = in_k ? -mj * sp * gw : Real(0);  // coefficient of dx
+      fv = in_k ? fv : Real(0);                  // coefficient of dv
+      dx_terms<kLevel>(bound, p, fx, kForms);
+      a0 += fx * dx0 + fv * dv0;
+      a1s += fx * dx1 + fv * dv1;
+      a2s += fx * dx2 + fv * dv2;
+      // Straight into the reduction variables (no capture of them).
+      if constexpr (kAcc < sizeof...(F)) {
+        const auto& b = std::get<kAcc>(bound);
+        const auto c = b.f.accumulate(p, b.l);
+        using C = decltype(c);
+        static_assert(C::kValues <= 3, "give the pair loop more slots");
+        x0 += c.on ? c.w : Real(0);
+        if constexpr (C::kValues > 0) x1 += c.on ? c.w * c.t[0] : Real(0);
+        if constexpr (C::kValues > 1) x2 += c.on ? c.w * c.t[1] : Real(0);
+        if constexpr (C::kValues > 2) x3 += c.on ? c.w * c.t[2] : Real(0);
+        xm = std::min(xm, c.on ? c.m : kBig);
+      }
+    }
+  }
+  Vec<Dim> acc;
+  acc[0] = double(a0);
+  acc[1] = double(a1s);
+  if constexpr (Dim > 2) acc[2] = double(a2s);
+  const WeightedSums<Real, 3> total{x0, {x1, x2, x3}, xm};
+  finish_forms<kLevel>(bound, it, total, acc, kForms);
+  return acc;
+}
 
-  const Real* X0 = q.x[0].data();
-  const Real* X1 = q.x[1].data();
-  const Real* X2 = q.x[Dim - 1].data();
-  const Real* V0 = q.v[0].data();
-  const Real* V1 = q.v[1].data();
-  const Real* V2 = q.v[Dim - 1].data();
-  const Real* M = q.m.data();
-  const Real* RHO = q.rho.data();
-  const Real* PR = q.pr.data();
-  const Real* SOL = q.solid.data();
-  const Real* WN0 = q.wn[0].data();
-  const Real* WN1 = q.wn[1].data();
-  const Real* WN2 = q.wn[Dim - 1].data();
-  const Real* WD = q.wd.data();
+// The squared distance from particle i to the nearest solid of its cell's
+// neighbour ranges; the largest Real where there is none.
+template <int Dim, class Real>
+Real nearest_solid_r2(std::uint32_t i, const typename CellList<Dim>::Ranges& ranges, int nr,
+                      const PackedParticles<Dim, Real>& q, const LoopData<Dim, Real>& d) {
+  Real d2 = std::numeric_limits<Real>::max();
+  const Real xi1 = d.X1[i], xi2 = d.X2[i];
+  for (int r = 0; r < nr; ++r) {
+    const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
+    if (!q.solids_in(b, e)) continue;
+    const Real xs0 = d.X0[i] - Real(ranges[r].shift);
+#pragma omp simd reduction(min : d2)
+    for (long j = b; j < e_pad; ++j) {
+      const Real dx0 = xs0 - d.X0[j], dx1 = xi1 - d.X1[j];
+      const Real dx2 = Dim > 2 ? xi2 - d.X2[j] : Real(0);
+      const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+      const bool solid = (j < e) & (d.SOL[j] != Real(0));
+      d2 = std::min(d2, solid ? r2 : std::numeric_limits<Real>::max());
+    }
+  }
+  return d2;
+}
+
+// The cells `list`. kNear = false: cells with no solid within their reach, at
+// kFar. kNear = true: at kSolidNear, or with kSplit particle by particle, at
+// kSolidNear where a solid lies within reach2 (the solid-only forms' squared
+// reach; negative: every particle) and at kSolidCell elsewhere.
+template <int Dim, class Real, bool kNear, bool kSplit, class... F>
+void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
+                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s, Real reach2,
+                 std::vector<Vec<Dim>>& acc_out, const F&... forms) {
+  static_assert(Dim >= 2 && Dim <= 3);
+  const LoopData<Dim, Real> d(q, s);
   const long ncell = static_cast<long>(list.size());
 #pragma omp parallel for schedule(dynamic, 16) num_threads(s.threads)
   for (long k = 0; k < ncell; ++k) {
@@ -233,89 +373,17 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
     typename CellList<Dim>::Ranges ranges;
     const int nr = cells.neighbour_ranges(cell, ranges);
     for (std::uint32_t i = cb; i < ce; ++i) {
-      if (SOL[i] != Real(0)) {
+      if (d.SOL[i] != Real(0)) {
         acc_out[i] = Vec<Dim>::Zero();
-        continue;
+      } else if constexpr (!kNear) {
+        acc_out[i] = particle_force<Dim, Real, kFar>(i, ranges, nr, d, forms...);
+      } else if constexpr (!kSplit) {
+        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, d, forms...);
+      } else if (reach2 < Real(0) || nearest_solid_r2(i, ranges, nr, q, d) <= reach2) {
+        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, d, forms...);
+      } else {
+        acc_out[i] = particle_force<Dim, Real, kSolidCell>(i, ranges, nr, d, forms...);
       }
-      const Real xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
-      const Real vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
-      const Real mi = M[i], inv_mi = Real(1) / mi, rhoi = RHO[i], pri = PR[i], pwi = q.pw[i];
-      const I it{mi, inv_mi, rhoi, pri, pwi};
-      const auto bound = std::tuple{bind_form<kSolids>(forms, it)...};
-      Real a0 = 0, a1s = 0, a2s = 0;        // accelerations
-      Real x0 = 0, x1 = 0, x2 = 0, x3 = 0;  // a form's sums (accumulate)
-      Real xm = kBig;                       // ... and its minimum
-      for (int r = 0; r < nr; ++r) {
-        // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
-        // for wrap-around and gathers where it could load contiguously. The range
-        // is rounded up to whole vectors; lanes past its end are masked (j < e).
-        const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
-        const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
-#pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
-        for (long j = b; j < e_pad; ++j) {
-          const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
-          const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
-          const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-          const bool other = (j < e) & (r2 > Real(0));
-          const Real sj = SOL[j], mj = M[j];
-          const Real dv0 = vi0 - V0[j], dv1 = vi1 - V1[j];
-          const Real dv2 = Dim > 2 ? vi2 - V2[j] : Real(0);
-          const Real gw = gw_scale * (fast_exp(-r2 * ih2) - c1);
-          // Shared quantities, computed once for the forms that need them: one
-          // division for the pair force's 1/r and the artificial viscosity's
-          // denominator (divisions are the slowest vector instructions here).
-          const Real rhobar = Real(0.5) * (rhoi + RHO[j]);
-          Real r = 0, inv_r = 0, inv_den = 0;
-          if constexpr (kInvR) r = std::sqrt(r2);
-          Real den = 0;
-          (set_denominator<kSolids, F>(den, r2, h, rhobar), ...);
-          if constexpr (kInvR && kDen) {
-            const Real inv = Real(1) / (r * den);
-            inv_r = inv * den, inv_den = inv * r;
-          } else if constexpr (kInvR) {
-            inv_r = Real(1) / r;
-          } else if constexpr (kDen) {
-            inv_den = Real(1) / den;
-          }
-          Real wn0 = 0, wn1 = 0, wn2 = 0, wd = 0;
-          if constexpr (kWallFrame) {
-            wn0 = WN0[j], wn1 = WN1[j], wd = WD[j];
-            if constexpr (Dim > 2) wn2 = WN2[j];
-          }
-          const P p{mi,  inv_mi, rhoi, pri,   pwi,     dx0, dx1,    dx2,   r2,
-                    dv0, dv1,    dv2,  other, sj,      mj,  RHO[j], PR[j], gw,
-                    h,   rhobar, r,    inv_r, inv_den, wn0, wn1,    wn2,   wd};
-          // -0 + x is x exactly (and folds away), so the first term sets s.
-          Real sp = Real(-0.0), fv = kDv ? Real(-0.0) : Real(0);
-          kernel_terms<kSolids>(bound, p, sp, fv, kForms);
-          const bool in_k = other & (r2 < rk2);      // & not &&: no branch in the loop
-          Real fx = in_k ? -mj * sp * gw : Real(0);  // coefficient of dx
-          fv = in_k ? fv : Real(0);                  // coefficient of dv
-          dx_terms<kSolids>(bound, p, fx, kForms);
-          a0 += fx * dx0 + fv * dv0;
-          a1s += fx * dx1 + fv * dv1;
-          a2s += fx * dx2 + fv * dv2;
-          // Straight into the reduction variables (no capture of them).
-          if constexpr (kAcc < sizeof...(F)) {
-            const auto& b = std::get<kAcc>(bound);
-            const auto c = b.f.accumulate(p, b.l);
-            using C = decltype(c);
-            static_assert(C::kValues <= 3, "give the pair loop more slots");
-            x0 += c.on ? c.w : Real(0);
-            if constexpr (C::kValues > 0) x1 += c.on ? c.w * c.t[0] : Real(0);
-            if constexpr (C::kValues > 1) x2 += c.on ? c.w * c.t[1] : Real(0);
-            if constexpr (C::kValues > 2) x3 += c.on ? c.w * c.t[2] : Real(0);
-            xm = std::min(xm, c.on ? c.m : kBig);
-          }
-        }
-      }
-      Vec<Dim> acc;
-      acc[0] = double(a0);
-      acc[1] = double(a1s);
-      if constexpr (Dim > 2) acc[2] = double(a2s);
-      const WeightedSums<Real, 3> total{x0, {x1, x2, x3}, xm};
-      finish_forms<kSolids>(bound, it, total, acc, kForms);
-      acc_out[i] = acc;
     }
   }
 }
@@ -343,12 +411,30 @@ void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Rea
                       const PairLoopSetup& s, std::vector<Vec<Dim>>& acc_out, const F&... forms) {
   // Reused across calls, so the step loop does not allocate.
   thread_local std::vector<long> far, near;
-  // Reach of the terms that act only against solids.
-  double reach = 0;
+  // Reach of any form's wall terms (the cells' split), and of the forms that
+  // act only against solids (the particles' split within near cells).
+  double reach = 0, solid_only_reach = 0;
   ((reach = std::max(reach, form_solid_reach(forms))), ...);
+  ((solid_only_reach = solid_only<F>() && F::enabled
+                           ? std::max(solid_only_reach, form_solid_reach(forms))
+                           : solid_only_reach),
+   ...);
   split_cells(cells, q, reach, far, near);
-  force_cells<Dim, Real, false>(far, cells, q, s, acc_out, forms...);
-  force_cells<Dim, Real, true>(near, cells, q, s, acc_out, forms...);
+  // The particle split pays where a solid-only form carries per-pair sums (the
+  // interfacial force: five reductions and a division on every pair); the wall
+  // repulsion alone costs less than the search for the nearest solid (measured,
+  // docs/results/speed.md). The split looks for solids in the neighbour ranges,
+  // which cover the kernel's support; a longer reach puts every particle of a
+  // near cell at kSolidNear. The margin only moves particles at the bound to
+  // kSolidNear (where every form is on), whatever the rounding of the square.
+  using I = ParticleTerms<Real>;
+  using P = PairTerms<Real, true>;
+  constexpr bool kSplit = ((solid_only<F>() && accumulates<kSolidNear, F, I, P>()) || ...);
+  const Real reach2 = solid_only_reach <= s.support
+                          ? Real(solid_only_reach * solid_only_reach) * Real(1.001)
+                          : Real(-1);
+  force_cells<Dim, Real, false, false>(far, cells, q, s, reach2, acc_out, forms...);
+  force_cells<Dim, Real, true, kSplit>(near, cells, q, s, reach2, acc_out, forms...);
 }
 
 // Visits model I's forms, then the next model's, down the list; the loop is

@@ -12,6 +12,6 @@
 
 namespace dca::core {
 
-inline constexpr int kPhysicsVersion = 3;
+inline constexpr int kPhysicsVersion = 4;
 
 }  // namespace dca::core
