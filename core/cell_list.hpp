@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -31,10 +32,13 @@ class CellList {
  public:
   using V = Vec<Dim>;
   using IVec = Eigen::Matrix<long, Dim, 1>;
-  // Particles [first, second), seen at x + shift along x (0 unless wrapped).
+  // Particles [first, second), seen at x + shift along x (0 unless wrapped),
+  // sorted by x; they lie within [lo[k], hi[k]] along axis k + 1 (the row's
+  // cells; infinite at the grid's edges).
   struct Range {
     std::uint32_t first = 0, second = 0;
     double shift = 0.0;
+    std::array<double, 2> lo{}, hi{};
   };
   static constexpr int kMaxK = 2;
   // A periodic window splits each row in two.
@@ -101,6 +105,11 @@ class CellList {
     fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    // Within a cell by x (ties by index): a row of cells is then sorted by x,
+    // and a pair loop finds a particle's candidates in it by bisection
+    // (core/pair_loops_impl.hpp). The last build's order is nearly sorted.
+    for (long c = 0; c < total; ++c)
+      insertion_sort(order_.data() + cell_start_[c], order_.data() + cell_start_[c + 1], p);
     p.permute(order_);
   }
 
@@ -123,6 +132,11 @@ class CellList {
       c /= dims_[d];
     }
     return window_ranges(cc, out, std::min(cells, k_));
+  }
+  // The extent of cell c along axis d (unbounded at the grid's edges).
+  std::pair<double, double> cell_extent(long c, int d) const {
+    for (int k = 0; k < d; ++k) c /= dims_[k];
+    return band(d, c % dims_[d]);
   }
   // Width of one cell (a hair over radius / k).
   double cell_width() const { return 1.0 / inv_cell_; }
@@ -185,21 +199,51 @@ class CellList {
       }
       for (long y = lo[1]; y <= hi[1]; ++y) {
         const long row = y * dims_[0];
-        out[n++] = {cell_start_[row + x0], cell_start_[row + x1 + 1], 0.0};
+        const auto [ylo, yhi] = band(1, y);
+        out[n++] = {cell_start_[row + x0], cell_start_[row + x1 + 1], 0.0, {ylo, 0}, {yhi, 0}};
         if (wrap_left)
-          out[n++] = {cell_start_[row + dims_[0] + (c[0] - w)], cell_start_[row + dims_[0]],
-                      -period_};
+          out[n++] = {cell_start_[row + dims_[0] + (c[0] - w)],
+                      cell_start_[row + dims_[0]],
+                      -period_,
+                      {ylo, 0},
+                      {yhi, 0}};
         if (wrap_right)
-          out[n++] = {cell_start_[row], cell_start_[row + (c[0] + w - dims_[0]) + 1], period_};
+          out[n++] = {cell_start_[row],
+                      cell_start_[row + (c[0] + w - dims_[0]) + 1],
+                      period_,
+                      {ylo, 0},
+                      {yhi, 0}};
       }
     } else {
       for (long z = lo[2]; z <= hi[2]; ++z)
         for (long y = lo[1]; y <= hi[1]; ++y) {
           const long row = (z * dims_[1] + y) * dims_[0];
-          out[n++] = {cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1]};
+          const auto [ylo, yhi] = band(1, y);
+          const auto [zlo, zhi] = band(2, z);
+          out[n++] = {
+              cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1], 0.0, {ylo, zlo}, {yhi, zhi}};
         }
     }
     return n;
+  }
+  // The extent of cell index k along axis d, unbounded past the grid's first
+  // and last cells (whatever the rounding of a coordinate at the edge).
+  std::pair<double, double> band(int d, long k) const {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const double w = 1.0 / inv_cell_axis_[d];
+    return {k == 0 ? -kInf : origin_[d] + static_cast<double>(k) * w,
+            k == dims_[d] - 1 ? kInf : origin_[d] + static_cast<double>(k + 1) * w};
+  }
+  static void insertion_sort(std::uint32_t* b, std::uint32_t* e, const Particles<Dim>& p) {
+    const auto before = [&](std::uint32_t a, std::uint32_t c) {
+      return p.x[a][0] < p.x[c][0] || (p.x[a][0] == p.x[c][0] && a < c);
+    };
+    for (std::uint32_t* i = b + (b != e); i < e; ++i) {
+      const std::uint32_t v = *i;
+      std::uint32_t* j = i;
+      for (; j > b && before(v, j[-1]); --j) *j = j[-1];
+      *j = v;
+    }
   }
   IVec cell_coord(const V& xi) const {
     IVec c;

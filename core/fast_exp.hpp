@@ -1,5 +1,8 @@
 // exp() for the pair loops, inlined so that a loop over neighbours vectorises
 // (a call into libm makes the compiler spill the vector registers around it).
+// Always inlined: a unit of a few hundred loop instantiations exhausts GCC's
+// inlining budget, and one call left in a loop keeps it scalar (measured: the
+// droplet's force loop 4.4x slower when a change elsewhere tipped it).
 // Range reduction x = n ln2 + r with |r| <= ln2/2 (Cody & Waite 1980, "Software
 // Manual for the Elementary Functions"), then a Taylor polynomial for exp(r):
 // degree 13 in double (truncation < 1e-17 relative) and degree 7 in float
@@ -13,7 +16,7 @@
 
 namespace dca::core {
 
-inline double fast_exp(double x) {
+[[gnu::always_inline]] inline double fast_exp(double x) {
   x = x < -700.0 ? -700.0 : x;
   constexpr double kLog2e = 1.4426950408889634;
   constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2 split (fdlibm)
@@ -41,7 +44,7 @@ inline double fast_exp(double x) {
   return std::bit_cast<double>(std::bit_cast<std::int64_t>(p) + (k << 52));
 }
 
-inline float fast_exp(float x) {
+[[gnu::always_inline]] inline float fast_exp(float x) {
   x = x < -87.0f ? -87.0f : x;
   constexpr float kLog2e = 1.44269504f;
   constexpr float kLn2Hi = 0.693359375f;  // ln 2 split (Cephes)

@@ -32,6 +32,59 @@ inline long round_up(long n) {
   return (n + kLanes - 1) / kLanes * kLanes;
 }
 
+// Each neighbour range's candidates for the particles of one cell. A row's
+// particles are sorted by x (CellList::build), and so are the cell's own, so
+// the particles within `radius` of particle i lie in the row's sub-range
+// |x_j - x_i| <= the chord at the nearest distance between the row and the
+// cell along the other axes; next(x_i) moves each sub-range forward as i
+// moves along the cell (two pointers, no search). The rows two cells away
+// (half-radius cells) keep 0.69 of their 2k + 1 cells' width, the others
+// 0.8. The margin (1e-4 radius) keeps every pair the loop's own test in Real
+// accepts.
+template <int Dim, class Real>
+class RowWindows {
+ public:
+  using Ranges = typename CellList<Dim>::Ranges;
+  RowWindows(const CellList<Dim>& cells, long cell, const Ranges& ranges, int nr, const Real* X0)
+      : ranges_(ranges), nr_(nr), X0_(X0) {
+    const double radius = cells.radius();
+    for (int r = 0; r < nr; ++r) {
+      double s = 0;
+      for (int d = 1; d < Dim; ++d) {
+        const auto [clo, chi] = cells.cell_extent(cell, d);
+        const double dd = std::max({0.0, ranges[r].lo[d - 1] - chi, clo - ranges[r].hi[d - 1]});
+        s += dd * dd;
+      }
+      const double rem = radius * radius - s;
+      half_[r] = rem > 0 ? std::sqrt(rem) + 1e-4 * radius : -1.0;
+      b_[r] = e_[r] = ranges[r].first;
+    }
+  }
+  // Moves to a particle at xi0 (not below the previous one's).
+  void next(Real xi0) {
+    for (int r = 0; r < nr_; ++r) {
+      const std::uint32_t end = ranges_[r].second;
+      if (half_[r] < 0) continue;  // the row is out of reach: empty
+      const double xs = double(xi0) - ranges_[r].shift;
+      const double lo = xs - half_[r], hi = xs + half_[r];
+      std::uint32_t b = b_[r], e = e_[r];
+      while (b < end && double(X0_[b]) < lo) ++b;
+      e = std::max(e, b);
+      while (e < end && double(X0_[e]) <= hi) ++e;
+      b_[r] = b, e_[r] = e;
+    }
+  }
+  std::uint32_t begin(int r) const { return b_[r]; }
+  std::uint32_t end(int r) const { return e_[r]; }
+
+ private:
+  const Ranges& ranges_;
+  int nr_;
+  const Real* X0_;
+  std::array<double, CellList<Dim>::kMaxRanges> half_{};
+  std::array<std::uint32_t, CellList<Dim>::kMaxRanges> b_{}, e_{};
+};
+
 template <int Dim, class Real>
 void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
                   const PairLoopSetup& s, std::vector<double>& rho) {
@@ -49,15 +102,18 @@ void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& 
     if (cb == ce) continue;
     typename CellList<Dim>::Ranges ranges;
     const int nr = cells.neighbour_ranges(c, ranges);
+    RowWindows<Dim, Real> rows(cells, c, ranges, nr, X0);
     for (std::uint32_t i = cb; i < ce; ++i) {
+      rows.next(X0[i]);
       const Real xi0 = X0[i], xi1 = X1[i], xi2 = Dim > 2 ? X2[i] : Real(0);
       Real sum = 0;
       for (int r = 0; r < nr; ++r) {
         // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
         // for wrap-around and gathers where it could load contiguously. The range
         // is rounded up to whole vectors; lanes past its end are masked (j < e).
-        const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
         const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
+        const long b = rows.begin(r), e = rows.end(r);
+        const long e_pad = b + round_up<Real>(e - b);
 #pragma omp simd reduction(+ : sum)
         for (long j = b; j < e_pad; ++j) {
           const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
@@ -226,7 +282,8 @@ struct LoopData {
 // a += fx x_ij + fv v_ij, then each form's finish in list order.
 template <int Dim, class Real, int kLevel, class... F>
 Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& ranges, int nr,
-                        const LoopData<Dim, Real>& d, const F&... forms) {
+                        const RowWindows<Dim, Real>& rows, const LoopData<Dim, Real>& d,
+                        const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
   constexpr bool kSharedVx = ((form_on<kLevel, F>() && reads_vx<F>()) || ...);
   constexpr bool kWallFrame =
@@ -264,8 +321,9 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
     // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
     // for wrap-around and gathers where it could load contiguously. The range
     // is rounded up to whole vectors; lanes past its end are masked (j < e).
-    const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
     const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
+    const long b = rows.begin(r), e = rows.end(r);
+    const long e_pad = b + round_up<Real>(e - b);
 #pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
     for (long j = b; j < e_pad; ++j) {
       const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
@@ -336,13 +394,15 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
 // neighbour ranges; the largest Real where there is none.
 template <int Dim, class Real>
 Real nearest_solid_r2(std::uint32_t i, const typename CellList<Dim>::Ranges& ranges, int nr,
-                      const PackedParticles<Dim, Real>& q, const LoopData<Dim, Real>& d) {
+                      const RowWindows<Dim, Real>& rows, const PackedParticles<Dim, Real>& q,
+                      const LoopData<Dim, Real>& d) {
   Real d2 = std::numeric_limits<Real>::max();
   const Real xi1 = d.X1[i], xi2 = d.X2[i];
   for (int r = 0; r < nr; ++r) {
-    const long b = ranges[r].first, e = ranges[r].second, e_pad = b + round_up<Real>(e - b);
-    if (!q.solids_in(b, e)) continue;
+    if (!q.solids_in(ranges[r].first, ranges[r].second)) continue;
     const Real xs0 = d.X0[i] - Real(ranges[r].shift);
+    const long b = rows.begin(r), e = rows.end(r);
+    const long e_pad = b + round_up<Real>(e - b);
 #pragma omp simd reduction(min : d2)
     for (long j = b; j < e_pad; ++j) {
       const Real dx0 = xs0 - d.X0[j], dx1 = xi1 - d.X1[j];
@@ -372,17 +432,21 @@ void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
     const auto [cb, ce] = cells.cell_range(cell);
     typename CellList<Dim>::Ranges ranges;
     const int nr = cells.neighbour_ranges(cell, ranges);
+    RowWindows<Dim, Real> rows(cells, cell, ranges, nr, d.X0);
     for (std::uint32_t i = cb; i < ce; ++i) {
       if (d.SOL[i] != Real(0)) {
         acc_out[i] = Vec<Dim>::Zero();
-      } else if constexpr (!kNear) {
-        acc_out[i] = particle_force<Dim, Real, kFar>(i, ranges, nr, d, forms...);
+        continue;
+      }
+      rows.next(d.X0[i]);
+      if constexpr (!kNear) {
+        acc_out[i] = particle_force<Dim, Real, kFar>(i, ranges, nr, rows, d, forms...);
       } else if constexpr (!kSplit) {
-        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, d, forms...);
-      } else if (reach2 < Real(0) || nearest_solid_r2(i, ranges, nr, q, d) <= reach2) {
-        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, d, forms...);
+        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, d, forms...);
+      } else if (reach2 < Real(0) || nearest_solid_r2(i, ranges, nr, rows, q, d) <= reach2) {
+        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, d, forms...);
       } else {
-        acc_out[i] = particle_force<Dim, Real, kSolidCell>(i, ranges, nr, d, forms...);
+        acc_out[i] = particle_force<Dim, Real, kSolidCell>(i, ranges, nr, rows, d, forms...);
       }
     }
   }

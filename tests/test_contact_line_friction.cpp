@@ -90,7 +90,7 @@ TEST_CASE("ContactLines: a line's speed is its slope along the wall, relative to
 }
 
 TEST_CASE("ContactLineFriction: the linear and the sinh law", "[contact_line]") {
-  ContactLineFriction f{0.6, 0.0, 0.85, 1.5, 1e-3};
+  ContactLineFriction f{0.6, 0.0, 0.85, 1.5, 1e-3, 0.0, 1.0};
   CHECK(f.force(0.02) == Approx(-0.012).epsilon(1e-15));
   CHECK(f.force(-0.02) == Approx(0.012).epsilon(1e-15));
   f.v_star = 0.1;  // linear well below v_star, logarithmic above

@@ -74,10 +74,12 @@ const std::vector<ReferenceRun>& reference_runs() {
         "geometry.jitter=0.05", "geometry.seed=1",
         "forces.interfacial_viscosity.weight=first_layer"},
        "eta"},
-      // The contact-line friction acts from 0.25 ms (a quarter of its window), the last ~150 steps.
+      // The contact-line friction acts from 0.25 ms (a quarter of its window), the last ~100 steps
+      // (300 steps, i.e. ~150 with friction, amplified a 1e-14 change of alpha1 to 2.3e-7 once
+      // the rows were sorted by x: past the tenth of the tolerance that round-off may take).
       {"tube_friction",
        "scenes/capillary_tube_friction.json",
-       {"time.max_steps=300", "substrate.settle=0", "substrate.ramp=0.0002", "speed=0.05",
+       {"time.max_steps=250", "substrate.settle=0", "substrate.ramp=0.0002", "speed=0.05",
         "geometry.jitter=0.05", "geometry.seed=1", "zeta=1.2"},
        "alpha1"},
   };

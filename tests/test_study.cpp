@@ -21,6 +21,7 @@
 #include "db/store.hpp"
 #include "studies/planner.hpp"
 #include "studies/sha256.hpp"
+#include "studies/study.hpp"
 #include "studies/study_runner.hpp"
 #include "studies/study_spec.hpp"
 #include "tests/process_helpers.hpp"
@@ -489,8 +490,10 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
                                                               {"fig6_laminar_quick", 12},
                                                               {"fig8_12", 72},
                                                               {"fig8_12_quick", 12},
+                                                              {"fig8_12_fast", 24},
                                                               {"fig13", 48},
                                                               {"fig13_quick", 3},
+                                                              {"fig13_fast", 9},
                                                               {"fig13_laminar", 48},
                                                               {"fig13_laminar_quick", 3},
                                                               {"fig13_laminar_fast", 9},
@@ -517,7 +520,7 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") ++files;
-  CHECK(files == want.size() + 2);  // + the suites quick.json and levers_quick.json
+  CHECK(files == want.size() + 3);  // + the suites quick.json, levers_quick.json and paper.json
   for (const auto& [name, runs] : want) {
     INFO(name);
     const StudySpec spec = load_study_spec(dir + name + ".json");
@@ -525,6 +528,21 @@ TEST_CASE("Presets: every preset parses and plans the runs its file describes", 
     CHECK_FALSE(spec.cost.empty());
     CHECK_FALSE(spec.description.empty());
     CHECK(plan_study(spec, &store).runs.size() == runs);
+  }
+  // The suites, step by step (each step is read and checked with the suite).
+  const std::vector<std::pair<std::string, std::vector<std::string>>> suites{
+      {"quick", {"surface_tension_quick", "contact_angle_quick", "quick_sweep"}},
+      {"paper",
+       {"surface_tension", "contact_angle", "fig6_fast", "fig8_12_fast", "fig13_fast",
+        "fig13_laminar_fast"}}};
+  for (const auto& [name, steps] : suites) {
+    INFO(name);
+    std::ifstream in(dir + name + ".json");
+    const auto raw = nlohmann::json::parse(in);
+    REQUIRE(is_suite(raw));
+    const Suite suite = parse_suite(raw, dir + name + ".json");
+    REQUIRE(suite.steps.size() == steps.size());
+    for (std::size_t k = 0; k < steps.size(); ++k) CHECK(suite.steps[k].name == steps[k]);
   }
   // The speed-against-error levers (studies/presets/levers/), one study each.
   const std::vector<std::pair<std::string, std::size_t>> levers{
