@@ -106,8 +106,9 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i)
       order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     // Within a cell by x (ties by index): a row of cells is then sorted by x,
-    // and a pair loop finds a particle's candidates in it by bisection
-    // (core/pair_loops_impl.hpp). The last build's order is nearly sorted.
+    // and a pair loop takes a particle's candidates from it as one sub-range
+    // (RowWindows, core/pair_loops_impl.hpp). The last build's order is nearly
+    // sorted, so insertion sort is about linear.
     for (long c = 0; c < total; ++c)
       insertion_sort(order_.data() + cell_start_[c], order_.data() + cell_start_[c + 1], p);
     p.permute(order_);

@@ -399,9 +399,9 @@ Real nearest_solid_r2(std::uint32_t i, const typename CellList<Dim>::Ranges& ran
   Real d2 = std::numeric_limits<Real>::max();
   const Real xi1 = d.X1[i], xi2 = d.X2[i];
   for (int r = 0; r < nr; ++r) {
-    if (!q.solids_in(ranges[r].first, ranges[r].second)) continue;
-    const Real xs0 = d.X0[i] - Real(ranges[r].shift);
     const long b = rows.begin(r), e = rows.end(r);
+    if (!q.solids_in(b, e)) continue;
+    const Real xs0 = d.X0[i] - Real(ranges[r].shift);
     const long e_pad = b + round_up<Real>(e - b);
 #pragma omp simd reduction(min : d2)
     for (long j = b; j < e_pad; ++j) {
