@@ -34,11 +34,17 @@ class CellList {
   using IVec = Eigen::Matrix<long, Dim, 1>;
   // Particles [first, second), seen at x + shift along x (0 unless wrapped),
   // sorted by x; they lie within [lo[k], hi[k]] along axis k + 1 (the row's
-  // cells; infinite at the grid's edges).
+  // cells; infinite at the grid's edges). `side` orders the window's rows so
+  // that a pair loop may take each pair once (from one of its two particles):
+  // kAhead for the rows after the cell's own (and the wrapped part to its
+  // right), kOwnRow for the own row's unwrapped range (the pairs j > i),
+  // kBehind for the others.
+  enum Side : int { kBehind = -1, kOwnRow = 0, kAhead = 1 };
   struct Range {
     std::uint32_t first = 0, second = 0;
     double shift = 0.0;
     std::array<double, 2> lo{}, hi{};
+    Side side = kOwnRow;
   };
   static constexpr int kMaxK = 2;
   // A periodic window splits each row in two.
@@ -112,6 +118,7 @@ class CellList {
     for (long c = 0; c < total; ++c)
       insertion_sort(order_.data() + cell_start_[c], order_.data() + cell_start_[c + 1], p);
     p.permute(order_);
+    sort_by_colour();
   }
 
   double radius() const { return radius_; }
@@ -141,6 +148,17 @@ class CellList {
   }
   // Width of one cell (a hair over radius / k).
   double cell_width() const { return 1.0 / inv_cell_; }
+
+  // The non-empty cells in colour order: colour_cells()[colour_start(k) ..
+  // colour_start(k + 1)) are the cells of colour k, ascending. A cell writes
+  // (through the pairs a loop takes from it once, Range::side) only to the
+  // particles of its own cell and of the cells ahead within its window; two
+  // cells of one colour never share one of those, so the cells of a colour can
+  // run on any threads at once, and the order in which a particle receives its
+  // pairs' terms (colour by colour) does not depend on the thread count.
+  int colour_count() const { return static_cast<int>(colour_start_.size()) - 1; }
+  const std::vector<long>& colour_cells() const { return colour_cells_; }
+  std::size_t colour_start(int k) const { return colour_start_[k]; }
 
   // Calls f(begin, end, xs) for each contiguous index range that may hold
   // neighbours of a point at xi; xs is xi seen from that range (xi - shift), so
@@ -187,7 +205,7 @@ class CellList {
     }
     int n = 0;
     if constexpr (Dim == 1) {
-      out[n++] = {cell_start_[lo[0]], cell_start_[hi[0] + 1]};
+      out[n++] = {cell_start_[lo[0]], cell_start_[hi[0] + 1], 0.0, {}, {}, kOwnRow};
     } else if constexpr (Dim == 2) {
       // Periodic x: the cells past an end are those at the other end, at the image
       // shift -period (left of the grid) or +period (right of it).
@@ -201,19 +219,20 @@ class CellList {
       for (long y = lo[1]; y <= hi[1]; ++y) {
         const long row = y * dims_[0];
         const auto [ylo, yhi] = band(1, y);
-        out[n++] = {cell_start_[row + x0], cell_start_[row + x1 + 1], 0.0, {ylo, 0}, {yhi, 0}};
+        const Side side = y > c[1] ? kAhead : (y < c[1] ? kBehind : kOwnRow);
+        out[n++] = {
+            cell_start_[row + x0], cell_start_[row + x1 + 1], 0.0, {ylo, 0}, {yhi, 0}, side};
         if (wrap_left)
           out[n++] = {cell_start_[row + dims_[0] + (c[0] - w)],
                       cell_start_[row + dims_[0]],
                       -period_,
                       {ylo, 0},
-                      {yhi, 0}};
+                      {yhi, 0},
+                      side == kOwnRow ? kBehind : side};
         if (wrap_right)
-          out[n++] = {cell_start_[row],
-                      cell_start_[row + (c[0] + w - dims_[0]) + 1],
-                      period_,
-                      {ylo, 0},
-                      {yhi, 0}};
+          out[n++] = {cell_start_[row], cell_start_[row + (c[0] + w - dims_[0]) + 1],
+                      period_,          {ylo, 0},
+                      {yhi, 0},         side == kOwnRow ? kAhead : side};
       }
     } else {
       for (long z = lo[2]; z <= hi[2]; ++z)
@@ -221,12 +240,70 @@ class CellList {
           const long row = (z * dims_[1] + y) * dims_[0];
           const auto [ylo, yhi] = band(1, y);
           const auto [zlo, zhi] = band(2, z);
-          out[n++] = {
-              cell_start_[row + lo[0]], cell_start_[row + hi[0] + 1], 0.0, {ylo, zlo}, {yhi, zhi}};
+          const Side side = (z > c[2] || (z == c[2] && y > c[1])) ? kAhead
+                            : (z == c[2] && y == c[1])            ? kOwnRow
+                                                                  : kBehind;
+          out[n++] = {cell_start_[row + lo[0]],
+                      cell_start_[row + hi[0] + 1],
+                      0.0,
+                      {ylo, zlo},
+                      {yhi, zhi},
+                      side};
         }
     }
     return n;
   }
+  // A cell's window reaches k cells either way; it writes to k + 1 rows of
+  // cells along the last axis (its own and those ahead) and 2k + 1 cells along
+  // the others, so cells that far apart along one axis share a colour. Along a
+  // periodic x the cells past the last whole block of 2k + 1 take colours of
+  // their own (the block would otherwise meet the first one across the wrap).
+  int colour_of(long c) const {
+    const long span = 2 * k_ + 1;
+    int colour = 0, base = 1;
+    for (int d = 0; d < Dim; ++d) {
+      const long x = c % dims_[d];
+      c /= dims_[d];
+      long cls = 0, n = 0;
+      if (d == Dim - 1) {
+        cls = x % (k_ + 1), n = k_ + 1;
+      } else if (d == 0 && periodic_ && dims_[0] % span != 0) {
+        const long whole = dims_[0] / span * span;
+        cls = x < whole ? x % span : span + (x - whole), n = span + (dims_[0] - whole);
+      } else {
+        cls = x % span, n = span;
+      }
+      colour += static_cast<int>(cls) * base;
+      base *= static_cast<int>(n);
+    }
+    return colour;
+  }
+  // Counting sort of the non-empty cells by colour (stable: ascending within).
+  void sort_by_colour() {
+    const long span = 2 * k_ + 1;
+    int ncolour = 1;
+    for (int d = 0; d < Dim; ++d) {
+      long n = d == Dim - 1 ? k_ + 1 : span;
+      if (d == 0 && Dim > 1 && periodic_ && dims_[0] % span != 0) n = span + dims_[0] % span;
+      ncolour *= static_cast<int>(n);
+    }
+    colour_start_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
+    colour_tmp_.clear();
+    for (long c = 0; c < cell_count(); ++c) {
+      if (cell_start_[c] == cell_start_[c + 1]) continue;
+      colour_tmp_.push_back(static_cast<std::uint32_t>(colour_of(c)));
+      ++colour_start_[colour_tmp_.back() + 1];
+    }
+    for (int k = 0; k < ncolour; ++k) colour_start_[k + 1] += colour_start_[k];
+    colour_cells_.resize(colour_tmp_.size());
+    fill_colour_.assign(colour_start_.begin(), colour_start_.end() - 1);
+    std::size_t t = 0;
+    for (long c = 0; c < cell_count(); ++c) {
+      if (cell_start_[c] == cell_start_[c + 1]) continue;
+      colour_cells_[fill_colour_[colour_tmp_[t++]]++] = c;
+    }
+  }
+
   // The extent of cell index k along axis d, unbounded past the grid's first
   // and last cells (whatever the rounding of a coordinate at the edge).
   std::pair<double, double> band(int d, long k) const {
@@ -268,6 +345,9 @@ class CellList {
   IVec dims_ = IVec::Ones();
   std::vector<long> cell_of_;
   std::vector<std::uint32_t> cell_start_, fill_, order_;
+  std::vector<long> colour_cells_;
+  std::vector<std::size_t> colour_start_, fill_colour_;
+  std::vector<std::uint32_t> colour_tmp_;
 };
 
 }  // namespace dca::core

@@ -18,6 +18,7 @@ template <int Dim, class Real>
 struct PackedParticles {
   std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`
   std::vector<Real> m, rho, pr, pw, solid;  // pr = P/rho^2; pw = 2 max(P,0)/rho^2; solid: 0 or 1
+  std::vector<Real> inv_m;                  // 1/m (0 where m = 0): a pair's reaction m_i/m_j
   // solids_before[i]: solids among particles [0, i), so that a neighbour range
   // [b, e) holds solids_before[e] - solids_before[b] of them.
   std::vector<std::uint32_t> solids_before;
@@ -37,7 +38,8 @@ struct PackedParticles {
   void resize(std::size_t n) {
     const std::size_t np = n + kPad;
     for (int d = 0; d < Dim; ++d) x[d].assign(np, Real(1e15)), v[d].assign(np, Real(0));
-    m.assign(np, Real(0)), rho.assign(np, Real(1)), pr.assign(np, Real(0));
+    m.assign(np, Real(0)), inv_m.assign(np, Real(0)), rho.assign(np, Real(1)),
+        pr.assign(np, Real(0));
     pw.assign(np, Real(0)), solid.assign(np, Real(0));
   }
   // Positions, velocities, masses and phases: after every sort and drift.
@@ -51,6 +53,7 @@ struct PackedParticles {
         v[d][i] = static_cast<Real>(p.v[i][d]);
       }
       m[i] = static_cast<Real>(p.m[i]);
+      inv_m[i] = m[i] != Real(0) ? Real(1) / m[i] : Real(0);
       solid[i] = p.phase[i] == Phase::solid ? Real(1) : Real(0);
     }
     solids_before.resize(n + 1);
@@ -82,7 +85,8 @@ struct PackedParticles {
   std::size_t bytes() const {
     std::size_t b = 0;
     for (int d = 0; d < Dim; ++d) b += (x[d].capacity() + v[d].capacity()) * sizeof(Real);
-    b += (m.capacity() + rho.capacity() + pr.capacity() + pw.capacity() + solid.capacity()) *
+    b += (m.capacity() + inv_m.capacity() + rho.capacity() + pr.capacity() + pw.capacity() +
+          solid.capacity()) *
          sizeof(Real);
     return b + solids_before.capacity() * sizeof(std::uint32_t);
   }

@@ -40,15 +40,25 @@ inline long round_up(long n) {
 // moves along the cell (two pointers, no search). The rows two cells away
 // (half-radius cells) keep 0.69 of their 2k + 1 cells' width, the others
 // 0.8. The margin (1e-4 radius) keeps every pair the loop's own test in Real
-// accepts.
+// accepts. The rows behind the cell are kept only where they hold a solid
+// (solids_before; none with nullptr): the loops take each pair once, from the
+// particle the cell list puts first (for_each_colour below), except the pairs
+// with a solid, which the force loop takes from the liquid side.
 template <int Dim, class Real>
 class RowWindows {
  public:
   using Ranges = typename CellList<Dim>::Ranges;
-  RowWindows(const CellList<Dim>& cells, long cell, const Ranges& ranges, int nr, const Real* X0)
+  RowWindows(const CellList<Dim>& cells, long cell, const Ranges& ranges, int nr, const Real* X0,
+             const std::uint32_t* solids_before)
       : ranges_(ranges), nr_(nr), X0_(X0) {
     const double radius = cells.radius();
     for (int r = 0; r < nr; ++r) {
+      b_[r] = e_[r] = ranges[r].first;
+      half_[r] = -1.0;
+      if (ranges[r].side == CellList<Dim>::kBehind &&
+          (solids_before == nullptr ||
+           solids_before[ranges[r].second] == solids_before[ranges[r].first]))
+        continue;
       double s = 0;
       for (int d = 1; d < Dim; ++d) {
         const auto [clo, chi] = cells.cell_extent(cell, d);
@@ -56,15 +66,14 @@ class RowWindows {
         s += dd * dd;
       }
       const double rem = radius * radius - s;
-      half_[r] = rem > 0 ? std::sqrt(rem) + 1e-4 * radius : -1.0;
-      b_[r] = e_[r] = ranges[r].first;
+      if (rem > 0) half_[r] = std::sqrt(rem) + 1e-4 * radius;
     }
   }
   // Moves to a particle at xi0 (not below the previous one's).
   void next(Real xi0) {
     for (int r = 0; r < nr_; ++r) {
       const std::uint32_t end = ranges_[r].second;
-      if (half_[r] < 0) continue;  // the row is out of reach: empty
+      if (half_[r] < 0) continue;  // the row is out of reach or left out: empty
       const double xs = double(xi0) - ranges_[r].shift;
       const double lo = xs - half_[r], hi = xs + half_[r];
       std::uint32_t b = b_[r], e = e_[r];
@@ -76,6 +85,19 @@ class RowWindows {
   }
   std::uint32_t begin(int r) const { return b_[r]; }
   std::uint32_t end(int r) const { return e_[r]; }
+  // Where range r's window splits for particle i into the part behind it and
+  // the part ahead (CellList::Range::side): in the own row at i + 1, the
+  // others wholly on one side.
+  long split(int r, std::uint32_t i) const {
+    switch (ranges_[r].side) {
+      case CellList<Dim>::kOwnRow:
+        return std::clamp<long>(long(i) + 1, b_[r], e_[r]);
+      case CellList<Dim>::kAhead:
+        return b_[r];
+      default:
+        return e_[r];
+    }
+  }
 
  private:
   const Ranges& ranges_;
@@ -85,51 +107,134 @@ class RowWindows {
   std::array<std::uint32_t, CellList<Dim>::kMaxRanges> b_{}, e_{};
 };
 
+// Each pair is evaluated once, by the particle of the two that the cell list
+// puts first (CellList::Range::side), which adds the pair's term to its own sum
+// and the reaction to the other's entry in `react`: the other's cell is its own
+// or one ahead, so the cells of one colour (CellList::colour_cells) never write
+// to one particle, and run in parallel without locks. A particle's terms arrive
+// colour by colour, in a fixed order: the sums are bit-identical for any
+// thread count.
+template <int Dim, class Fn>
+void for_each_colour(const CellList<Dim>& cells, int threads, Fn&& fn) {
+  const auto& list = cells.colour_cells();
+#pragma omp parallel num_threads(threads)
+  for (int k = 0; k < cells.colour_count(); ++k) {
+    const long b = static_cast<long>(cells.colour_start(k));
+    const long e = static_cast<long>(cells.colour_start(k + 1));
+#pragma omp for schedule(dynamic, 2)
+    for (long t = b; t < e; ++t) fn(t, list[t]);
+  }
+}
+
+// Zeroed reaction arrays of n entries per component (reused across calls).
+template <class Real, std::size_t N>
+void clear_reactions(std::array<std::vector<Real>, N>& react, std::size_t n) {
+  for (auto& a : react) a.assign(n, Real(0));
+}
+
+// The reactions one cell's particles give to the ranges ahead of them, summed
+// in a buffer of the thread's own before they are added to the particles'
+// entries (flush). A vector lane past a range's end then writes to the
+// buffer's padding (the lane's term is zero), with a plain store: a masked
+// store into the shared arrays cannot forward to the next particle's load of
+// the same entries, and costs about as much as the pair's arithmetic
+// (measured, docs/results/speed.md).
+template <int Dim, class Real, int N>
+class CellReactions {
+ public:
+  using Ranges = typename CellList<Dim>::Ranges;
+  CellReactions(const Ranges& ranges, int nr) : ranges_(ranges), nr_(nr) {
+    static_assert(PackedParticles<Dim, Real>::kPad * sizeof(Real) >= 64, "a vector's overrun");
+    thread_local std::vector<Real> store;
+    std::size_t size = 0;
+    for (int r = 0; r < nr; ++r) {  // behind too: the force loop's stores are unconditional
+      start_[r] = size;
+      size += ranges[r].second - ranges[r].first + PackedParticles<Dim, Real>::kPad;
+    }
+    size_ = size;
+    store.assign(N * size, Real(0));
+    data_ = store.data();
+  }
+  // Component k's entry of particle j in range r is at(k, r)[j - first].
+  Real* at(int k, int r) const { return data_ + k * size_ + start_[r]; }
+  void flush(const std::array<Real*, N>& out) const {
+    for (int r = 0; r < nr_; ++r) {
+      if (ranges_[r].side == CellList<Dim>::kBehind) continue;
+      for (int k = 0; k < N; ++k) {
+        const Real* src = at(k, r);
+        Real* dst = out[k] + ranges_[r].first;
+        const long n = long(ranges_[r].second) - long(ranges_[r].first);
+#pragma omp simd
+        for (long j = 0; j < n; ++j) dst[j] += src[j];
+      }
+    }
+  }
+
+ private:
+  const Ranges& ranges_;
+  int nr_;
+  std::size_t size_ = 0;
+  Real* data_ = nullptr;
+  std::array<std::size_t, CellList<Dim>::kMaxRanges> start_{};
+};
+
+// The density sums of one cell's particles (for_each_colour).
 template <int Dim, class Real>
-void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                  const PairLoopSetup& s, std::vector<double>& rho) {
-  static_assert(Dim >= 2 && Dim <= 3);
+void density_cell(long c, const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                  const PairLoopSetup& s, Real* RS) {
   const Real rk2 = Real(s.support * s.support), ih2 = Real(1.0 / (s.h * s.h));
   const Real c0 = Real(s.shift0), c1 = Real(s.shift1);
   const Real* X0 = q.x[0].data();
   const Real* X1 = q.x[1].data();
-  const Real* X2 = Dim > 2 ? q.x[Dim - 1].data() : nullptr;
+  const Real* X2 = q.x[Dim - 1].data();
   const Real* M = q.m.data();
-  const long ncell = cells.cell_count();
-#pragma omp parallel for schedule(dynamic, 16) num_threads(s.threads)
-  for (long c = 0; c < ncell; ++c) {
-    const auto [cb, ce] = cells.cell_range(c);
-    if (cb == ce) continue;
-    typename CellList<Dim>::Ranges ranges;
-    const int nr = cells.neighbour_ranges(c, ranges);
-    RowWindows<Dim, Real> rows(cells, c, ranges, nr, X0);
-    for (std::uint32_t i = cb; i < ce; ++i) {
-      rows.next(X0[i]);
-      const Real xi0 = X0[i], xi1 = X1[i], xi2 = Dim > 2 ? X2[i] : Real(0);
-      Real sum = 0;
-      for (int r = 0; r < nr; ++r) {
-        // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
-        // for wrap-around and gathers where it could load contiguously. The range
-        // is rounded up to whole vectors; lanes past its end are masked (j < e).
-        const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
-        const long b = rows.begin(r), e = rows.end(r);
-        const long e_pad = b + round_up<Real>(e - b);
+  const auto [cb, ce] = cells.cell_range(c);
+  typename CellList<Dim>::Ranges ranges;
+  const int nr = cells.neighbour_ranges(c, ranges);
+  RowWindows<Dim, Real> rows(cells, c, ranges, nr, X0, nullptr);
+  const CellReactions<Dim, Real, 1> react(ranges, nr);
+  for (std::uint32_t i = cb; i < ce; ++i) {
+    rows.next(X0[i]);
+    const Real xi0 = X0[i], xi1 = X1[i], xi2 = X2[i], mi = M[i];
+    Real sum = mi * (Real(1) - c0);  // the particle itself: W(0)
+    for (int r = 0; r < nr; ++r) {
+      // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
+      // for wrap-around and gathers where it could load contiguously. The range
+      // is rounded up to whole vectors; lanes past its end are masked (j < e).
+      const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
+      const long b = rows.split(r, i), e = rows.end(r);
+      if (b >= e) continue;
+      const long e_pad = b + round_up<Real>(e - b);
+      Real* RL = react.at(0, r);
+      const long f = ranges[r].first;
 #pragma omp simd reduction(+ : sum)
-        for (long j = b; j < e_pad; ++j) {
-          const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
-          Real r2 = dx0 * dx0 + dx1 * dx1;
-          if constexpr (Dim > 2) {
-            const Real dx2 = xi2 - X2[j];
-            r2 += dx2 * dx2;
-          }
-          const Real sq = r2 * ih2;
-          const Real w = M[j] * (fast_exp(-sq) + (c1 * sq - c0));
-          sum += ((j < e) & (r2 < rk2)) ? w : Real(0);
-        }
+      for (long j = b; j < e_pad; ++j) {
+        const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
+        const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
+        const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
+        const Real sq = r2 * ih2;
+        const Real wk = fast_exp(-sq) + (c1 * sq - c0);
+        const Real w = (j < e) & (r2 < rk2) ? wk : Real(0);
+        sum += M[j] * w;
+        RL[j - f] += mi * w;
       }
-      rho[i] = s.sigma * static_cast<double>(sum);
     }
+    RS[i] += sum;
   }
+  react.flush({RS});
+}
+
+template <int Dim, class Real>
+void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                  const PairLoopSetup& s, std::vector<double>& rho) {
+  static_assert(Dim >= 2 && Dim <= 3);
+  thread_local std::vector<Real> react;
+  react.assign(q.m.size(), Real(0));
+  Real* RS = react.data();
+  for_each_colour(cells, s.threads, [&](long, long c) { density_cell(c, cells, q, s, RS); });
+  const long n = static_cast<long>(rho.size());
+#pragma omp parallel for schedule(static) num_threads(s.threads)
+  for (long i = 0; i < n; ++i) rho[i] = s.sigma * static_cast<double>(RS[i]);
 }
 
 // The pair loop of a particle is compiled at one of three levels, by how near
@@ -250,9 +355,12 @@ DCA_INLINE void set_denominator(R& den, R r2, R h, R rhobar) {
 // What a particle's pair loop reads: the packed arrays and the kernel's constants.
 template <int Dim, class Real>
 struct LoopData {
-  const Real *X0, *X1, *X2, *V0, *V1, *V2, *M, *RHO, *PR, *PW, *SOL, *WN0, *WN1, *WN2, *WD;
+  const Real *X0, *X1, *X2, *V0, *V1, *V2, *M, *IM, *RHO, *PR, *PW, *SOL, *WN0, *WN1, *WN2, *WD;
+  const std::uint32_t* SB;  // solids_before
+  Real *R0, *R1, *R2;       // the reactions (for_each_colour)
   Real rk2, ih2, gw_scale, c1, h;
-  LoopData(const PackedParticles<Dim, Real>& q, const PairLoopSetup& s)
+  LoopData(const PackedParticles<Dim, Real>& q, const PairLoopSetup& s,
+           std::array<std::vector<Real>, Dim>& react)
       : X0(q.x[0].data()),
         X1(q.x[1].data()),
         X2(q.x[Dim - 1].data()),
@@ -260,6 +368,7 @@ struct LoopData {
         V1(q.v[1].data()),
         V2(q.v[Dim - 1].data()),
         M(q.m.data()),
+        IM(q.inv_m.data()),
         RHO(q.rho.data()),
         PR(q.pr.data()),
         PW(q.pw.data()),
@@ -268,6 +377,10 @@ struct LoopData {
         WN1(q.wn[1].data()),
         WN2(q.wn[Dim - 1].data()),
         WD(q.wd.data()),
+        SB(q.solids_before.data()),
+        R0(react[0].data()),
+        R1(react[1].data()),
+        R2(react[Dim - 1].data()),
         rk2(Real(s.support * s.support)),
         ih2(Real(1.0 / (s.h * s.h))),
         gw_scale(Real(-2.0 * s.sigma / (s.h * s.h))),  // grad W = gw_scale (e^{..} - c1) dx
@@ -275,14 +388,20 @@ struct LoopData {
         h(Real(s.h)) {}
 };
 
-// Liquid particle i's acceleration from the pairs of its cell's neighbour
-// ranges, with the forms of level kLevel. The order of every sum below is the
-// order of the results' bits: the kernel coefficient s (pressure, then
-// artificial viscosity), fx = -m_j s grad W + the x_ij terms in list order,
-// a += fx x_ij + fv v_ij, then each form's finish in list order.
+// Liquid particle i's acceleration from the pairs it takes (RowWindows::window:
+// the liquid neighbours after it, every solid one), with the forms of level
+// kLevel; each liquid neighbour j gets the reaction -(m_i / m_j) of the pair's
+// term in d.R. That holds because every form's term between two liquid
+// particles is m_j times a function symmetric in i and j, times x_ij or v_ij
+// (the forms with a per-particle value act only against solids, which get no
+// reaction). The order of every sum below is the order of the results' bits:
+// the kernel coefficient s (pressure, then artificial viscosity), fx = -m_j s
+// grad W + the x_ij terms in list order, the pair's term t = fx x_ij + fv v_ij,
+// a += t, then each form's finish in list order.
 template <int Dim, class Real, int kLevel, class... F>
 Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& ranges, int nr,
-                        const RowWindows<Dim, Real>& rows, const LoopData<Dim, Real>& d,
+                        const RowWindows<Dim, Real>& rows,
+                        const CellReactions<Dim, Real, Dim>& react, const LoopData<Dim, Real>& d,
                         const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
   constexpr bool kSharedVx = ((form_on<kLevel, F>() && reads_vx<F>()) || ...);
@@ -307,7 +426,7 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
   constexpr Real kBig = std::numeric_limits<Real>::max();
   const Real rk2 = d.rk2, ih2 = d.ih2, gw_scale = d.gw_scale, c1 = d.c1, h = d.h;
   const Real *X0 = d.X0, *X1 = d.X1, *X2 = d.X2, *V0 = d.V0, *V1 = d.V1, *V2 = d.V2;
-  const Real *M = d.M, *RHO = d.RHO, *PR = d.PR, *SOL = d.SOL;
+  const Real *M = d.M, *IM = d.IM, *RHO = d.RHO, *PR = d.PR, *SOL = d.SOL;
   const Real *WN0 = d.WN0, *WN1 = d.WN1, *WN2 = d.WN2, *WD = d.WD;
   const Real xi0 = X0[i], xi1 = X1[i], xi2 = X2[i];
   const Real vi0 = V0[i], vi1 = V1[i], vi2 = V2[i];
@@ -317,20 +436,28 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
   Real a0 = 0, a1s = 0, a2s = 0;        // accelerations
   Real x0 = 0, x1 = 0, x2 = 0, x3 = 0;  // a form's sums (accumulate)
   Real xm = kBig;                       // ... and its minimum
-  for (int r = 0; r < nr; ++r) {
+  // Each window in two parts: behind i only the solids (the liquid side takes
+  // their pairs), ahead of it every particle.
+  for (int part = 0; part < 2 * nr; ++part) {
+    const int r = part / 2;
+    const bool ahead = part % 2 == 1;
+    const long split = rows.split(r, i);
+    const long b = ahead ? split : long(rows.begin(r)), e = ahead ? long(rows.end(r)) : split;
+    if (b >= e || (!ahead && d.SB[e] == d.SB[b])) continue;
     // Signed 64-bit j: with a 32-bit unsigned index the compiler must allow
     // for wrap-around and gathers where it could load contiguously. The range
     // is rounded up to whole vectors; lanes past its end are masked (j < e).
     const Real xs0 = xi0 - Real(ranges[r].shift);  // x_i seen from a wrapped range
-    const long b = rows.begin(r), e = rows.end(r);
     const long e_pad = b + round_up<Real>(e - b);
+    Real *R0 = react.at(0, r), *R1 = react.at(1, r), *R2 = react.at(Dim - 1, r);
+    const long f = ranges[r].first;
 #pragma omp simd reduction(+ : a0, a1s, a2s, x0, x1, x2, x3) reduction(min : xm)
     for (long j = b; j < e_pad; ++j) {
       const Real dx0 = xs0 - X0[j], dx1 = xi1 - X1[j];
       const Real dx2 = Dim > 2 ? xi2 - X2[j] : Real(0);
       const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
-      const bool other = (j < e) & (r2 > Real(0));
       const Real sj = SOL[j], mj = M[j];
+      const bool other = (j < e) & (r2 > Real(0)) & (ahead | (sj != Real(0)));
       const Real dv0 = vi0 - V0[j], dv1 = vi1 - V1[j];
       const Real dv2 = Dim > 2 ? vi2 - V2[j] : Real(0);
       const Real gw = gw_scale * (fast_exp(-r2 * ih2) - c1);
@@ -364,9 +491,16 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
       Real fx = in_k ? -mj * sp * gw : Real(0);  // coefficient of dx
       fv = in_k ? fv : Real(0);                  // coefficient of dv
       dx_terms<kLevel>(bound, p, fx, kForms);
-      a0 += fx * dx0 + fv * dv0;
-      a1s += fx * dx1 + fv * dv1;
-      a2s += fx * dx2 + fv * dv2;
+      const Real t0 = fx * dx0 + fv * dv0, t1 = fx * dx1 + fv * dv1;
+      const Real t2 = Dim > 2 ? fx * dx2 + fv * dv2 : Real(0);
+      a0 += t0, a1s += t1, a2s += t2;
+      // A solid's entry receives one too (it is never read: solids are kinematic),
+      // and behind i the buffer's entries only zeros (no branch in the loop).
+      {
+        const Real k = ahead & (j < e) ? mi * IM[j] : Real(0);
+        R0[j - f] -= k * t0, R1[j - f] -= k * t1;
+        if constexpr (Dim > 2) R2[j - f] -= k * t2;
+      }
       // Straight into the reduction variables (no capture of them).
       if constexpr (kAcc < sizeof...(F)) {
         const auto& b = std::get<kAcc>(bound);
@@ -415,66 +549,68 @@ Real nearest_solid_r2(std::uint32_t i, const typename CellList<Dim>::Ranges& ran
   return d2;
 }
 
-// The cells `list`. kNear = false: cells with no solid within their reach, at
-// kFar. kNear = true: at kSolidNear, or with kSplit particle by particle, at
-// kSolidNear where a solid lies within reach2 (the solid-only forms' squared
-// reach; negative: every particle) and at kSolidCell elsewhere.
+// The particles of one cell. kNear = false: a cell with no solid within its
+// reach, at kFar. kNear = true: at kSolidNear, or with kSplit particle by
+// particle, at kSolidNear where a solid lies within reach2 (the solid-only
+// forms' squared reach; negative: every particle) and at kSolidCell elsewhere.
 template <int Dim, class Real, bool kNear, bool kSplit, class... F>
-void force_cells(const std::vector<long>& list, const CellList<Dim>& cells,
-                 const PackedParticles<Dim, Real>& q, const PairLoopSetup& s, Real reach2,
-                 std::vector<Vec<Dim>>& acc_out, const F&... forms) {
+void force_cell(long cell, const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
+                const LoopData<Dim, Real>& d, Real reach2, std::vector<Vec<Dim>>& acc_out,
+                const F&... forms) {
   static_assert(Dim >= 2 && Dim <= 3);
-  const LoopData<Dim, Real> d(q, s);
-  const long ncell = static_cast<long>(list.size());
-#pragma omp parallel for schedule(dynamic, 16) num_threads(s.threads)
-  for (long k = 0; k < ncell; ++k) {
-    const long cell = list[k];
-    const auto [cb, ce] = cells.cell_range(cell);
-    typename CellList<Dim>::Ranges ranges;
-    const int nr = cells.neighbour_ranges(cell, ranges);
-    RowWindows<Dim, Real> rows(cells, cell, ranges, nr, d.X0);
-    for (std::uint32_t i = cb; i < ce; ++i) {
-      if (d.SOL[i] != Real(0)) {
-        acc_out[i] = Vec<Dim>::Zero();
-        continue;
-      }
-      rows.next(d.X0[i]);
-      if constexpr (!kNear) {
-        acc_out[i] = particle_force<Dim, Real, kFar>(i, ranges, nr, rows, d, forms...);
-      } else if constexpr (!kSplit) {
-        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, d, forms...);
-      } else if (reach2 < Real(0) || nearest_solid_r2(i, ranges, nr, rows, q, d) <= reach2) {
-        acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, d, forms...);
-      } else {
-        acc_out[i] = particle_force<Dim, Real, kSolidCell>(i, ranges, nr, rows, d, forms...);
-      }
+  const auto [cb, ce] = cells.cell_range(cell);
+  typename CellList<Dim>::Ranges ranges;
+  const int nr = cells.neighbour_ranges(cell, ranges);
+  RowWindows<Dim, Real> rows(cells, cell, ranges, nr, d.X0, d.SB);
+  const CellReactions<Dim, Real, Dim> react(ranges, nr);
+  for (std::uint32_t i = cb; i < ce; ++i) {
+    if (d.SOL[i] != Real(0)) {
+      acc_out[i] = Vec<Dim>::Zero();
+      continue;
+    }
+    rows.next(d.X0[i]);
+    if constexpr (!kNear) {
+      acc_out[i] = particle_force<Dim, Real, kFar>(i, ranges, nr, rows, react, d, forms...);
+    } else if constexpr (!kSplit) {
+      acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, react, d, forms...);
+    } else if (reach2 < Real(0) || nearest_solid_r2(i, ranges, nr, rows, q, d) <= reach2) {
+      acc_out[i] = particle_force<Dim, Real, kSolidNear>(i, ranges, nr, rows, react, d, forms...);
+    } else {
+      acc_out[i] = particle_force<Dim, Real, kSolidCell>(i, ranges, nr, rows, react, d, forms...);
     }
   }
+  if constexpr (Dim > 2)
+    react.flush({d.R0, d.R1, d.R2});
+  else
+    react.flush({d.R0, d.R1});
 }
 
-// Non-empty cells split by whether a solid lies within `reach` of the cell
+// For each cell of colour_cells(), whether a solid lies within `reach` of it
 // (the longest range of a wall-only term), judged on whole cells.
 template <int Dim, class Real>
-void split_cells(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q, double reach,
-                 std::vector<long>& far, std::vector<long>& near) {
-  far.clear(), near.clear();
+void near_solids(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q, double reach,
+                 std::vector<char>& near) {
+  const auto& list = cells.colour_cells();
+  near.assign(list.size(), 0);
   const int window = static_cast<int>(std::ceil(reach / cells.cell_width()));
   typename CellList<Dim>::Ranges ranges;
-  for (long c = 0; c < cells.cell_count(); ++c) {
-    const auto [cb, ce] = cells.cell_range(c);
-    if (cb == ce) continue;
-    const int nr = cells.neighbour_ranges(c, ranges, window);
+  for (std::size_t t = 0; t < list.size(); ++t) {
+    const int nr = cells.neighbour_ranges(list[t], ranges, window);
     bool solid = false;
     for (int r = 0; r < nr; ++r) solid |= q.solids_in(ranges[r].first, ranges[r].second);
-    (solid ? near : far).push_back(c);
+    near[t] = solid;
   }
 }
 
 template <int Dim, class Real, class... F>
 void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
                       const PairLoopSetup& s, std::vector<Vec<Dim>>& acc_out, const F&... forms) {
-  // Reused across calls, so the step loop does not allocate.
-  thread_local std::vector<long> far, near;
+  // Reused across calls, so the step loop does not allocate (named through
+  // references: the worker threads would see their own thread_locals).
+  thread_local std::vector<char> near_store;
+  thread_local std::array<std::vector<Real>, Dim> react_store;
+  std::vector<char>& near = near_store;
+  std::array<std::vector<Real>, Dim>& react = react_store;
   // Reach of any form's wall terms (the cells' split), and of the forms that
   // act only against solids (the particles' split within near cells).
   double reach = 0, solid_only_reach = 0;
@@ -483,7 +619,8 @@ void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Rea
                            ? std::max(solid_only_reach, form_solid_reach(forms))
                            : solid_only_reach),
    ...);
-  split_cells(cells, q, reach, far, near);
+  near_solids(cells, q, reach, near);
+  clear_reactions(react, q.m.size());
   // The particle split pays where a solid-only form carries per-pair sums (the
   // interfacial force: five reductions and a division on every pair); the wall
   // repulsion alone costs less than the search for the nearest solid (measured,
@@ -494,11 +631,25 @@ void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Rea
   using I = ParticleTerms<Real>;
   using P = PairTerms<Real, true>;
   constexpr bool kSplit = ((solid_only<F>() && accumulates<kSolidNear, F, I, P>()) || ...);
+  // A per-particle value would make a liquid pair's two terms differ.
+  static_assert(((!requires(const F& f, const I& i) { f.begin(i); } || solid_only<F>()) && ...),
+                "a form with a per-particle value must act only against solids");
   const Real reach2 = solid_only_reach <= s.support
                           ? Real(solid_only_reach * solid_only_reach) * Real(1.001)
                           : Real(-1);
-  force_cells<Dim, Real, false, false>(far, cells, q, s, reach2, acc_out, forms...);
-  force_cells<Dim, Real, true, kSplit>(near, cells, q, s, reach2, acc_out, forms...);
+  const LoopData<Dim, Real> d(q, s, react);
+  for_each_colour(cells, s.threads, [&](long t, long cell) {
+    if (near[t])
+      force_cell<Dim, Real, true, kSplit>(cell, cells, q, d, reach2, acc_out, forms...);
+    else
+      force_cell<Dim, Real, false, false>(cell, cells, q, d, reach2, acc_out, forms...);
+  });
+  const long n = static_cast<long>(acc_out.size());
+#pragma omp parallel for schedule(static) num_threads(s.threads)
+  for (long i = 0; i < n; ++i) {
+    if (d.SOL[i] != Real(0)) continue;
+    for (int k = 0; k < Dim; ++k) acc_out[i][k] += static_cast<double>(react[k][i]);
+  }
 }
 
 // Visits model I's forms, then the next model's, down the list; the loop is

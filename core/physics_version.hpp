@@ -12,6 +12,6 @@
 
 namespace dca::core {
 
-inline constexpr int kPhysicsVersion = 4;
+inline constexpr int kPhysicsVersion = 5;
 
 }  // namespace dca::core

@@ -72,6 +72,67 @@ void check_cell_ranges(const Particles<Dim>& p, const CellList<Dim>& cl, double 
   CHECK(ok);
 }
 
+// The pair loops take each pair once, from the particle whose ranges hold the
+// other ahead of it (Range::side), and run the cells of one colour at once:
+// every pair within the radius must be taken exactly once, each non-empty cell
+// must have one colour, and two cells of a colour must never write (to their
+// own particles and to those ahead) to one particle.
+template <int Dim>
+void check_pair_sides(const Particles<Dim>& p, const CellList<Dim>& cl, double radius) {
+  using CL = CellList<Dim>;
+  const std::size_t n = p.size();
+  std::vector<int> taken(n * n, 0);
+  typename CL::Ranges ranges;
+  for (long c = 0; c < cl.cell_count(); ++c) {
+    const auto [cb, ce] = cl.cell_range(c);
+    const int nr = cl.neighbour_ranges(c, ranges);
+    for (std::uint32_t i = cb; i < ce; ++i)
+      for (int r = 0; r < nr; ++r) {
+        if (ranges[r].side == CL::kBehind) continue;
+        for (std::uint32_t j = ranges[r].first; j < ranges[r].second; ++j) {
+          if (ranges[r].side == CL::kOwnRow && j <= i) continue;
+          dca::core::Vec<Dim> dx = p.x[i] - p.x[j];
+          dx[0] -= ranges[r].shift;
+          if (dx.squaredNorm() < radius * radius) ++taken[std::min(i, j) * n + std::max(i, j)];
+        }
+      }
+  }
+  bool once = true;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      dca::core::Vec<Dim> dx = p.x[i] - p.x[j];
+      if (cl.periodic()) dx[0] -= cl.period() * std::round(dx[0] / cl.period());
+      once = once && taken[i * n + j] == (dx.squaredNorm() < radius * radius ? 1 : 0);
+    }
+  CHECK(once);
+  std::vector<int> colours(cl.cell_count(), 0);
+  bool disjoint = true;
+  for (int k = 0; k < cl.colour_count(); ++k) {
+    std::vector<long> owner(n, -1);
+    for (std::size_t t = cl.colour_start(k); t < cl.colour_start(k + 1); ++t) {
+      const long c = cl.colour_cells()[t];
+      ++colours[c];
+      const int nr = cl.neighbour_ranges(c, ranges);
+      for (int r = 0; r < nr; ++r) {
+        if (ranges[r].side == CL::kBehind) continue;
+        const std::uint32_t b =
+            ranges[r].side == CL::kOwnRow ? cl.cell_range(c).first : ranges[r].first;
+        for (std::uint32_t j = b; j < ranges[r].second; ++j) {
+          disjoint = disjoint && (owner[j] == -1 || owner[j] == c);
+          owner[j] = c;
+        }
+      }
+    }
+  }
+  CHECK(disjoint);
+  bool coloured = true;
+  for (long c = 0; c < cl.cell_count(); ++c) {
+    const auto [cb, ce] = cl.cell_range(c);
+    coloured = coloured && colours[c] == (cb == ce ? 0 : 1);
+  }
+  CHECK(coloured);
+}
+
 template <int Dim>
 void check_against_brute_force(Particles<Dim>& p, double radius, int cells_per_radius);
 
@@ -95,6 +156,7 @@ void check_against_brute_force(Particles<Dim>& p, double radius, int cells_per_r
   CellList<Dim> cl;
   cl.build(p, radius, cells_per_radius);
   check_cell_ranges(p, cl, radius);
+  check_pair_sides(p, cl, radius);
   // build() permutes every field consistently: each id still has its position.
   bool positions_ok = true;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -278,7 +340,7 @@ TEST_CASE("CellList: a periodic x finds every pair through its nearest image, on
   // separation is the minimum image, and the ranges cover every neighbour once.
   const double radius = 1.0;
   for (int k : {1, 2}) {
-    for (double period : {3.0 * radius, 3.7 * radius, 11.3 * radius}) {
+    for (double period : {3.0 * radius, 3.7 * radius, 5.5 * radius, 6.5 * radius, 11.3 * radius}) {
       if (period < CellList<2>::min_periodic_cells(k) * radius * (1 + 1e-9) / k) continue;
       CAPTURE(k, period);
       std::mt19937 rng(7);
@@ -310,6 +372,7 @@ TEST_CASE("CellList: a periodic x finds every pair through its nearest image, on
       CHECK(image_ok);
       CHECK(visits == found.size());
       CHECK((found == expected));
+      check_pair_sides(p, cl, radius);
       // Positions leaving the period come back into it.
       CHECK(cl.wrap_x(period + 0.25) == Approx(0.25));
       CHECK(cl.wrap_x(-0.25) == Approx(period - 0.25));
