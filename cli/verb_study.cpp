@@ -36,38 +36,52 @@ void print_plan(const studies::StudyOutcome& o) {
     std::printf("from the store: %s %s\n", it.key().c_str(), it->dump().c_str());
   std::printf("%5s %-12s %-7s %10s %9s %10s %9s  %s\n", "run", "hash", "stored", "pred steps",
               "pred [s]", "steps", "wall [s]", "point");
-  std::vector<double> steps_ratio, wall_ratio;
-  bool bound = false;  // a steady stop may end a run still to run sooner
+  // Predicted / measured, apart for the runs a steady stop may end (their
+  // expected stop is the earliest the rule can fire).
+  std::vector<double> steps_ratio, wall_ratio, steady_ratio;
+  bool bound = false;  // a steady stop may end a run still to run later than expected
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const auto& c = o.cost[k];
-    bound |= !o.stored[k] && c.steady_stop;
+    bound |= !o.stored[k] && c.steady_stop && c.steps_max > c.steps;
     const auto [steps, wall] = o.measured[k];
     char meas[32] = "", pred_steps[24];
     if (o.stored[k]) std::snprintf(meas, sizeof meas, "%10.0f %9.1f", steps, wall);
-    std::snprintf(pred_steps, sizeof pred_steps, "%s%.0f", c.steady_stop ? "<=" : "", c.steps);
+    std::snprintf(pred_steps, sizeof pred_steps, "%s%.0f", c.steady_stop ? "~" : "", c.steps);
     if (!c.error.empty()) std::snprintf(pred_steps, sizeof pred_steps, "?");
     std::printf("%5zu %-12s %-7s %10s %9.1f %20s  %s\n", k + 1,
                 plan.runs[k].hash.substr(0, 12).c_str(), o.stored[k] ? "yes" : "no", pred_steps,
                 c.wall_s, meas, point_text(plan.runs[k].point).c_str());
-    if (o.stored[k] && steps > 0 && wall > 0 && !c.steady_stop && c.error.empty())
+    if (!o.stored[k] || steps <= 0 || wall <= 0 || !c.error.empty()) continue;
+    if (c.steady_stop)
+      steady_ratio.push_back(c.steps / steps);
+    else
       steps_ratio.push_back(c.steps / steps), wall_ratio.push_back(c.wall_s / wall);
   }
-  std::printf("predicted: %s%.0f s for the %zu run(s) to run\n", bound ? "at most " : "",
-              studies::predicted_wall_s(o), plan.runs.size() - n_stored);
+  std::printf("predicted: %.0f s for the %zu run(s) to run", studies::predicted_wall_s(o),
+              plan.runs.size() - n_stored);
+  if (bound)
+    std::printf(" (~: a steady stop at the earliest it can fire; at most %.0f s)",
+                studies::predicted_wall_s(o, true));
+  std::printf("\n");
   for (std::size_t k = 0; k < plan.runs.size(); ++k)
     if (!o.cost[k].error.empty())
       std::printf("run %zu: no estimate: %s\n", k + 1, o.cost[k].error.c_str());
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
   if (!steps_ratio.empty()) {
-    auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
     const auto [slo, shi] = std::minmax_element(steps_ratio.begin(), steps_ratio.end());
     const auto [wlo, whi] = std::minmax_element(wall_ratio.begin(), wall_ratio.end());
     std::printf(
         "predicted / measured over %zu stored run(s): steps %.2f (%.2f-%.2f), wall %.2f "
         "(%.2f-%.2f; stored wall times are those of their machine and load)\n",
         steps_ratio.size(), median(steps_ratio), *slo, *shi, median(wall_ratio), *wlo, *whi);
+  }
+  if (!steady_ratio.empty()) {
+    const auto [lo, hi] = std::minmax_element(steady_ratio.begin(), steady_ratio.end());
+    std::printf("predicted / measured over %zu stored steady-stop run(s): steps %.2f (%.2f-%.2f)\n",
+                steady_ratio.size(), median(steady_ratio), *lo, *hi);
   }
 }
 

@@ -25,6 +25,22 @@ std::string group_key(const core::Scene& s, int threads) {
          std::to_string(static_cast<int>(s.numerics.pair_precision)) + "/" + forces.dump();
 }
 
+// The earliest time the tube probe's steady stop can end the run (see
+// cost_model.hpp), or t_end; dt is the predicted time step (the probe samples
+// every `every` steps).
+double earliest_stop(const core::Scene& s, double t_end, double dt) {
+  double t = t_end;
+  const auto* tube = s.probe<core::TubeProbeSpec>();
+  if (tube && tube->stop_stderr > 0) {
+    double start = 0;  // the first stable sample
+    if (s.substrate && s.substrate->speed > 0)
+      start =
+          s.substrate->settle + std::max(tube->skip_travel / s.substrate->speed, s.substrate->ramp);
+    t = std::min(t, start + tube->stop_min_samples * tube->every * dt + 2 * tube->stop_window);
+  }
+  return t;
+}
+
 }  // namespace
 
 RunCost CostModel::estimate(const core::Scene& scene, int threads) {
@@ -51,7 +67,9 @@ RunCost CostModel::estimate_or_throw(const core::Scene& scene, int threads) {
   } else {
     c.dt = std::min(sim.sound_dt(s.substrate ? s.substrate->speed : 0.0), sim.dt_limits().viscous);
   }
-  c.steps = std::min(std::ceil(c.t_end / c.dt), s.time.max_steps);
+  c.t_stop = c.steady_stop ? earliest_stop(s, c.t_end, c.dt) : c.t_end;
+  c.steps = std::min(std::ceil(c.t_stop / c.dt), s.time.max_steps);
+  c.steps_max = std::min(std::ceil(c.t_end / c.dt), s.time.max_steps);
   const std::string key = group_key(s, threads);
   auto it = step_s_.find(key);
   if (it == step_s_.end()) {
@@ -68,6 +86,7 @@ RunCost CostModel::estimate_or_throw(const core::Scene& scene, int threads) {
   }
   c.step_s = it->second;
   c.wall_s = c.steps * c.step_s;
+  c.wall_max_s = c.steps_max * c.step_s;
   return c;
 }
 

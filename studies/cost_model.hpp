@@ -2,8 +2,14 @@
 // simulated end time, mean time step, steps and wall time.
 //
 // The end time is the engine's own (t_max, or the substrate's end of travel);
-// a probe's steady stop can only end a run earlier, so there it is an upper
-// bound. The time step is the CFL limits without the force term: sound at
+// a probe's steady stop can only end a run earlier. For the tube probe the
+// expected stop is the earliest time its rule can fire: the settle, the
+// travel to skip_travel (or the ramp), stop_min_samples samples and two
+// stop_windows. The 70 tube runs of the paper's suite stopped at 1.0-2.3x
+// that (median 1.28), 68 of them between it and the end of travel. The drops'
+// steady rule (/steady) fired at 6.7-9.9x its earliest time (t_min) on the
+// paper's calibrations: there the expected stop stays t_end, an upper bound
+// (docs/results/speed.md). The time step is the CFL limits without the force term: sound at
 // the substrate's speed, cfl_sound h / (c + v), and the forms' viscous limit.
 // Sound sets 96-100 % of the steps of the droplets and tubes measured; the
 // force limit binds in transients and where a contact-line force acts on a
@@ -24,11 +30,14 @@ namespace dca::studies {
 
 struct RunCost {
   double t_end = 0;          // s: when the run stops at the latest
-  bool steady_stop = false;  // a probe may stop it earlier (t_end is then an upper bound)
+  bool steady_stop = false;  // a probe may stop it earlier
+  double t_stop = 0;         // s: the expected stop (t_end without a steady stop)
   double dt = 0;             // s: the predicted mean time step
-  double steps = 0;          // t_end / dt
+  double steps = 0;          // t_stop / dt: the expected steps
+  double steps_max = 0;      // t_end / dt
   double step_s = 0;         // wall seconds per step, timed
   double wall_s = 0;         // steps * step_s
+  double wall_max_s = 0;     // steps_max * step_s
   std::string error;         // why there is no estimate (the engine refused the scene)
 };
 

@@ -50,9 +50,12 @@ json plan_json(const StudyOutcome& o) {
                 {"predicted",
                  {{"t_end", c.t_end},
                   {"steady_stop", c.steady_stop},
+                  {"t_stop", c.t_stop},
                   {"dt", c.dt},
                   {"steps", c.steps},
-                  {"wall_s", c.wall_s}}}};
+                  {"steps_max", c.steps_max},
+                  {"wall_s", c.wall_s},
+                  {"wall_max_s", c.wall_max_s}}}};
     if (!c.error.empty()) run["predicted"] = {{"error", c.error}};
     if (o.stored[k])
       run["measured"] = {{"steps", o.measured[k].first}, {"wall_s", o.measured[k].second}};
@@ -69,6 +72,7 @@ json plan_json(const StudyOutcome& o) {
             {"parallel", o.would_run.how},
             {"calibrations", plan.calibrations},
             {"predicted_wall_s", predicted_wall_s(o)},
+            {"predicted_wall_max_s", predicted_wall_s(o, true)},
             {"runs", runs}};
   if (!plan.spec.cost.empty()) j["cost"] = plan.spec.cost;
   return j;
@@ -182,10 +186,13 @@ Suite parse_suite(const json& raw, const std::string& path) {
 
 // The runs still to run, spread over the jobs that would run at once (the
 // longest run bounds it from below).
-double predicted_wall_s(const StudyOutcome& o) {
+double predicted_wall_s(const StudyOutcome& o, bool at_most) {
   double sum = 0, longest = 0;
-  for (std::size_t k = 0; k < o.cost.size(); ++k)
-    if (!o.stored[k]) sum += o.cost[k].wall_s, longest = std::max(longest, o.cost[k].wall_s);
+  for (std::size_t k = 0; k < o.cost.size(); ++k) {
+    if (o.stored[k]) continue;
+    const double w = at_most ? o.cost[k].wall_max_s : o.cost[k].wall_s;
+    sum += w, longest = std::max(longest, w);
+  }
   return std::max(longest, sum / std::max(1, o.would_run.jobs));
 }
 

@@ -49,8 +49,9 @@ StudyOutcome run_study(const StudySpec& spec, db::Store& store, const StudyOptio
                        const StudyProgressFn& progress = {});
 
 // With plan_only: the predicted wall time of the runs the store does not
-// hold, at the jobs and threads the study would use.
-double predicted_wall_s(const StudyOutcome& o);
+// hold, at the jobs and threads the study would use; at_most: with every
+// steady stop firing only at the end of the run's travel or time.
+double predicted_wall_s(const StudyOutcome& o, bool at_most = false);
 
 // The summary dca study --json prints: planned, reused, ran, failed, each
 // run's status and summary, the calibration; `db_path` as the user named it.

@@ -60,6 +60,29 @@ TEST_CASE("CostModel: steady stops, inertia scaling and a fixed dt", "[study][pl
   CHECK(fixed.steps == Approx(fixed.t_end / 2e-6).margin(1));
 }
 
+TEST_CASE("CostModel: a steady stop is expected at the earliest the rule can fire",
+          "[study][plan]") {
+  // A loose bound, so that the stop fires about as soon as the rule allows.
+  const Scene s = short_tube({"probes.tube.stop_stderr=45", "probes.tube.every=5",
+                              "probes.tube.stop_min_samples=10", "probes.tube.skip_travel=5e-5"});
+  CostModel model;
+  const RunCost c = model.estimate(s, 1);
+  REQUIRE(c.steady_stop);
+  // settle + skip_travel / speed + stop_min_samples * every * dt (no ramp, no window).
+  CHECK(c.t_stop == Approx(3e-4 + 5e-5 / 0.13 + 10 * 5 * c.dt).epsilon(1e-12));
+  CHECK(c.t_stop < c.t_end);
+  CHECK(c.steps < c.steps_max);
+  CHECK(c.wall_max_s == Approx(c.steps_max * c.step_s));
+  Simulation<2> sim(s);
+  const RunResult r = sim.run();
+  REQUIRE(r.reason == Termination::steady);
+  // The rule cannot fire before its earliest time; with this bound it fires
+  // within a few samples of it (the contact line's speed must settle first).
+  CAPTURE(c.steps, r.steps, c.steps_max);
+  CHECK(static_cast<double>(r.steps) >= 0.9 * c.steps);
+  CHECK(static_cast<double>(r.steps) <= 1.3 * c.steps);
+}
+
 TEST_CASE("CostModel: a scene the engine refuses gets no estimate, not an exception",
           "[study][plan]") {
   CostModel model;
