@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -149,16 +150,25 @@ class CellList {
   // Width of one cell (a hair over radius / k).
   double cell_width() const { return 1.0 / inv_cell_; }
 
-  // The non-empty cells in colour order: colour_cells()[colour_start(k) ..
-  // colour_start(k + 1)) are the cells of colour k, ascending. A cell writes
+  // The non-empty cells in the order the pair loops run them: by colour, then
+  // by tile, then ascending. A tile is a block of cells; a cell writes
   // (through the pairs a loop takes from it once, Range::side) only to the
-  // particles of its own cell and of the cells ahead within its window; two
-  // cells of one colour never share one of those, so the cells of a colour can
-  // run on any threads at once, and the order in which a particle receives its
-  // pairs' terms (colour by colour) does not depend on the thread count.
-  int colour_count() const { return static_cast<int>(colour_start_.size()) - 1; }
+  // particles of its own cell and of the cells ahead within its window, so a
+  // tile writes within its own cells and a margin of k cells (ahead only
+  // along the last axis). Tiles at least 2k cells wide (k along the last
+  // axis), coloured by the parity of their index along each axis, never share
+  // a written particle with another tile of their colour: the tiles of a
+  // colour run on any threads at once, each tile's cells in order on one, and
+  // the order in which a particle receives its pairs' terms does not depend
+  // on the thread count. The tiles' size depends on the grid alone (about 16
+  // per axis, 2k to 32 cells wide): large enough that a tile's particles stay
+  // in cache while it runs. Tiles of colour k are colour_tile(k) ..
+  // colour_tile(k + 1) - 1; tile u holds colour_cells()[tile_start(u) ..
+  // tile_start(u + 1)).
+  int colour_count() const { return static_cast<int>(colour_tile_.size()) - 1; }
+  std::size_t colour_tile(int k) const { return colour_tile_[k]; }
+  std::size_t tile_start(std::size_t u) const { return tile_start_[u]; }
   const std::vector<long>& colour_cells() const { return colour_cells_; }
-  std::size_t colour_start(int k) const { return colour_start_[k]; }
 
   // Calls f(begin, end, xs) for each contiguous index range that may hold
   // neighbours of a point at xi; xs is xi seen from that range (xi - shift), so
@@ -253,55 +263,65 @@ class CellList {
     }
     return n;
   }
-  // A cell's window reaches k cells either way; it writes to k + 1 rows of
-  // cells along the last axis (its own and those ahead) and 2k + 1 cells along
-  // the others, so cells that far apart along one axis share a colour. Along a
-  // periodic x the cells past the last whole block of 2k + 1 take colours of
-  // their own (the block would otherwise meet the first one across the wrap).
-  int colour_of(long c) const {
-    const long span = 2 * k_ + 1;
-    int colour = 0, base = 1;
-    for (int d = 0; d < Dim; ++d) {
-      const long x = c % dims_[d];
-      c /= dims_[d];
-      long cls = 0, n = 0;
-      if (d == Dim - 1) {
-        cls = x % (k_ + 1), n = k_ + 1;
-      } else if (d == 0 && periodic_ && dims_[0] % span != 0) {
-        const long whole = dims_[0] / span * span;
-        cls = x < whole ? x % span : span + (x - whole), n = span + (dims_[0] - whole);
-      } else {
-        cls = x % span, n = span;
-      }
-      colour += static_cast<int>(cls) * base;
-      base *= static_cast<int>(n);
-    }
-    return colour;
+  // Tiles along axis d: their width (at least the margin a tile writes beyond
+  // itself on its far side, so that tiles two apart never meet) and count.
+  // Along a periodic x the last tile takes the remainder (a narrower one
+  // would let its neighbours' margins meet across the wrap), and with an odd
+  // count it takes a third class (it meets the first tile across the wrap).
+  struct TileAxis {
+    long width = 1, count = 1;
+    int classes = 1;
+    bool odd_wrap = false;
+  };
+  TileAxis tile_axis(int d) const {
+    TileAxis a;
+    const long least = d == Dim - 1 ? k_ : 2 * k_;
+    a.width = std::clamp<long>(dims_[d] / 16, least, std::max<long>(least, 32));
+    const bool wrap = periodic_ && d == 0 && Dim > 1;
+    a.count = wrap ? std::max<long>(1, dims_[d] / a.width) : (dims_[d] + a.width - 1) / a.width;
+    a.odd_wrap = wrap && a.count > 1 && a.count % 2 == 1;
+    a.classes = a.count == 1 ? 1 : (a.odd_wrap ? 3 : 2);
+    return a;
   }
-  // Counting sort of the non-empty cells by colour (stable: ascending within).
+  // Orders the non-empty cells by (colour, tile, cell) and fills the offsets.
   void sort_by_colour() {
-    const long span = 2 * k_ + 1;
+    std::array<TileAxis, Dim> axes;
+    long ntile = 1;
     int ncolour = 1;
     for (int d = 0; d < Dim; ++d) {
-      long n = d == Dim - 1 ? k_ + 1 : span;
-      if (d == 0 && Dim > 1 && periodic_ && dims_[0] % span != 0) n = span + dims_[0] % span;
-      ncolour *= static_cast<int>(n);
+      axes[d] = tile_axis(d);
+      ntile *= axes[d].count;
+      ncolour *= axes[d].classes;
     }
-    colour_start_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
-    colour_tmp_.clear();
+    keys_.clear();
     for (long c = 0; c < cell_count(); ++c) {
       if (cell_start_[c] == cell_start_[c + 1]) continue;
-      colour_tmp_.push_back(static_cast<std::uint32_t>(colour_of(c)));
-      ++colour_start_[colour_tmp_.back() + 1];
+      long rest = c, tile = 0, tile_base = 1;
+      int colour = 0, colour_base = 1;
+      for (int d = 0; d < Dim; ++d) {
+        const long x = rest % dims_[d];
+        rest /= dims_[d];
+        const long t = std::min(x / axes[d].width, axes[d].count - 1);
+        const int cls = axes[d].odd_wrap && t == axes[d].count - 1 ? 2 : static_cast<int>(t % 2);
+        tile += t * tile_base, tile_base *= axes[d].count;
+        colour += cls * colour_base, colour_base *= axes[d].classes;
+      }
+      keys_.push_back({colour, tile, c});
     }
-    for (int k = 0; k < ncolour; ++k) colour_start_[k + 1] += colour_start_[k];
-    colour_cells_.resize(colour_tmp_.size());
-    fill_colour_.assign(colour_start_.begin(), colour_start_.end() - 1);
-    std::size_t t = 0;
-    for (long c = 0; c < cell_count(); ++c) {
-      if (cell_start_[c] == cell_start_[c + 1]) continue;
-      colour_cells_[fill_colour_[colour_tmp_[t++]]++] = c;
+    std::sort(keys_.begin(), keys_.end());  // c ascending within a tile
+    colour_cells_.resize(keys_.size());
+    colour_tile_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
+    tile_start_.clear();
+    for (std::size_t t = 0; t < keys_.size(); ++t) {
+      colour_cells_[t] = keys_[t].cell;
+      if (t == 0 || keys_[t].tile != keys_[t - 1].tile || keys_[t].colour != keys_[t - 1].colour) {
+        tile_start_.push_back(t);
+        ++colour_tile_[keys_[t].colour + 1];
+      }
     }
+    tile_start_.push_back(keys_.size());
+    for (int k = 0; k < ncolour; ++k) colour_tile_[k + 1] += colour_tile_[k];
+    (void)ntile;
   }
 
   // The extent of cell index k along axis d, unbounded past the grid's first
@@ -345,9 +365,16 @@ class CellList {
   IVec dims_ = IVec::Ones();
   std::vector<long> cell_of_;
   std::vector<std::uint32_t> cell_start_, fill_, order_;
+  struct TileKey {
+    int colour;
+    long tile, cell;
+    bool operator<(const TileKey& o) const {
+      return std::tie(colour, tile, cell) < std::tie(o.colour, o.tile, o.cell);
+    }
+  };
+  std::vector<TileKey> keys_;
   std::vector<long> colour_cells_;
-  std::vector<std::size_t> colour_start_, fill_colour_;
-  std::vector<std::uint32_t> colour_tmp_;
+  std::vector<std::size_t> colour_tile_, tile_start_;
 };
 
 }  // namespace dca::core

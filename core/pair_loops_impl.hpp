@@ -110,7 +110,7 @@ class RowWindows {
 // Each pair is evaluated once, by the particle of the two that the cell list
 // puts first (CellList::Range::side), which adds the pair's term to its own sum
 // and the reaction to the other's entry in `react`: the other's cell is its own
-// or one ahead, so the cells of one colour (CellList::colour_cells) never write
+// or one ahead, so the tiles of one colour (CellList::colour_cells) never write
 // to one particle, and run in parallel without locks. A particle's terms arrive
 // colour by colour, in a fixed order: the sums are bit-identical for any
 // thread count.
@@ -119,10 +119,11 @@ void for_each_colour(const CellList<Dim>& cells, int threads, Fn&& fn) {
   const auto& list = cells.colour_cells();
 #pragma omp parallel num_threads(threads)
   for (int k = 0; k < cells.colour_count(); ++k) {
-    const long b = static_cast<long>(cells.colour_start(k));
-    const long e = static_cast<long>(cells.colour_start(k + 1));
-#pragma omp for schedule(dynamic, 2)
-    for (long t = b; t < e; ++t) fn(t, list[t]);
+    const long b = static_cast<long>(cells.colour_tile(k));
+    const long e = static_cast<long>(cells.colour_tile(k + 1));
+#pragma omp for schedule(dynamic, 1)
+    for (long u = b; u < e; ++u)
+      for (std::size_t t = cells.tile_start(u); t < cells.tile_start(u + 1); ++t) fn(t, list[t]);
   }
 }
 

@@ -73,9 +73,9 @@ void check_cell_ranges(const Particles<Dim>& p, const CellList<Dim>& cl, double 
 }
 
 // The pair loops take each pair once, from the particle whose ranges hold the
-// other ahead of it (Range::side), and run the cells of one colour at once:
+// other ahead of it (Range::side), and run the tiles of one colour at once:
 // every pair within the radius must be taken exactly once, each non-empty cell
-// must have one colour, and two cells of a colour must never write (to their
+// must have one colour, and two tiles of a colour must never write (to their
 // own particles and to those ahead) to one particle.
 template <int Dim>
 void check_pair_sides(const Particles<Dim>& p, const CellList<Dim>& cl, double radius) {
@@ -108,21 +108,22 @@ void check_pair_sides(const Particles<Dim>& p, const CellList<Dim>& cl, double r
   std::vector<int> colours(cl.cell_count(), 0);
   bool disjoint = true;
   for (int k = 0; k < cl.colour_count(); ++k) {
-    std::vector<long> owner(n, -1);
-    for (std::size_t t = cl.colour_start(k); t < cl.colour_start(k + 1); ++t) {
-      const long c = cl.colour_cells()[t];
-      ++colours[c];
-      const int nr = cl.neighbour_ranges(c, ranges);
-      for (int r = 0; r < nr; ++r) {
-        if (ranges[r].side == CL::kBehind) continue;
-        const std::uint32_t b =
-            ranges[r].side == CL::kOwnRow ? cl.cell_range(c).first : ranges[r].first;
-        for (std::uint32_t j = b; j < ranges[r].second; ++j) {
-          disjoint = disjoint && (owner[j] == -1 || owner[j] == c);
-          owner[j] = c;
+    std::vector<long> owner(n, -1);  // the tile of this colour that writes to j
+    for (std::size_t u = cl.colour_tile(k); u < cl.colour_tile(k + 1); ++u)
+      for (std::size_t t = cl.tile_start(u); t < cl.tile_start(u + 1); ++t) {
+        const long c = cl.colour_cells()[t];
+        ++colours[c];
+        const int nr = cl.neighbour_ranges(c, ranges);
+        for (int r = 0; r < nr; ++r) {
+          if (ranges[r].side == CL::kBehind) continue;
+          const std::uint32_t b =
+              ranges[r].side == CL::kOwnRow ? cl.cell_range(c).first : ranges[r].first;
+          for (std::uint32_t j = b; j < ranges[r].second; ++j) {
+            disjoint = disjoint && (owner[j] == -1 || owner[j] == static_cast<long>(u));
+            owner[j] = static_cast<long>(u);
+          }
         }
       }
-    }
   }
   CHECK(disjoint);
   bool coloured = true;

@@ -74,13 +74,16 @@ const std::vector<ReferenceRun>& reference_runs() {
         "geometry.jitter=0.05", "geometry.seed=1",
         "forces.interfacial_viscosity.weight=first_layer"},
        "eta"},
-      // The contact-line friction acts from 0.25 ms (a quarter of its window), the last ~100 steps
-      // (300 steps, i.e. ~150 with friction, amplified a 1e-14 change of alpha1 to 2.3e-7 once
-      // the rows were sorted by x: past the tenth of the tolerance that round-off may take).
+      // The contact-line friction acts from a quarter of its speed window: 75 us here, after
+      // about 15 of the 150 steps (it changes the run's time by 9 %). Longer runs amplify
+      // round-off past the tenth of the tolerance it may take (a 1e-14 change of alpha1:
+      // 2.3e-7 after 300 steps with the rows sorted by x, 1.2e-7 after 250 and 1.1e-7 after
+      // 200 with each pair taken once; 1.2e-8 now, and a 1e-4 change gives 3.5e-4).
       {"tube_friction",
        "scenes/capillary_tube_friction.json",
-       {"time.max_steps=250", "substrate.settle=0", "substrate.ramp=0.0002", "speed=0.05",
-        "geometry.jitter=0.05", "geometry.seed=1", "zeta=1.2"},
+       {"time.max_steps=150", "substrate.settle=0", "substrate.ramp=0.0002", "speed=0.05",
+        "geometry.jitter=0.05", "geometry.seed=1", "zeta=1.2",
+        "forces.contact_line_friction.speed_window=3e-4"},
        "alpha1"},
   };
   return runs;
