@@ -102,8 +102,11 @@ class CellList {
       if (total > static_cast<long>(16 * n + (1 << 20)))
         throw std::length_error("cell grid too large: particles are spread over too wide a domain");
     }
+    if (total > static_cast<long>(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("cell grid too large for 32-bit cell indices");
     cell_of_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) cell_of_[i] = flat(cell_coord(p.x[i]));
+    for (std::size_t i = 0; i < n; ++i)
+      cell_of_[i] = static_cast<std::uint32_t>(flat(cell_coord(p.x[i])));
     // Counting sort by cell: stable, so the order is deterministic.
     cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
     for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
@@ -202,8 +205,10 @@ class CellList {
   }
 
   std::size_t bytes() const {
-    return cell_of_.capacity() * sizeof(long) +
-           (cell_start_.capacity() + fill_.capacity() + order_.capacity()) * sizeof(std::uint32_t);
+    return cell_of_.capacity() * sizeof(std::uint32_t) +
+           (cell_start_.capacity() + fill_.capacity() + order_.capacity()) * sizeof(std::uint32_t) +
+           keys_.capacity() * sizeof(TileKey) + colour_cells_.capacity() * sizeof(long) +
+           (colour_tile_.capacity() + tile_start_.capacity()) * sizeof(std::size_t);
   }
 
  private:
@@ -363,7 +368,7 @@ class CellList {
   int k_ = 2;
   V origin_ = V::Zero();
   IVec dims_ = IVec::Ones();
-  std::vector<long> cell_of_;
+  std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> cell_start_, fill_, order_;
   struct TileKey {
     int colour;

@@ -92,4 +92,20 @@ struct PackedParticles {
   }
 };
 
+// The pair loops' working arrays (core/pair_loops_impl.hpp): the reactions
+// each pair adds to its other particle, and which cells have a solid within
+// reach. Kept between steps, so that a step does not allocate, and counted in
+// Simulation::bytes().
+template <int Dim, class Real>
+struct PairScratch {
+  std::array<std::vector<Real>, Dim> react;  // the force loop's reactions
+  std::vector<Real> rho_react;               // the density loop's
+  std::vector<char> near;                    // per cell of CellList::colour_cells
+  std::size_t bytes() const {
+    std::size_t b = rho_react.capacity() * sizeof(Real) + near.capacity();
+    for (const auto& a : react) b += a.capacity() * sizeof(Real);
+    return b;
+  }
+};
+
 }  // namespace dca::core

@@ -25,11 +25,13 @@ struct PairLoopSetup {
 // rho_i = sum_j m_j W_ij over every particle (self included).
 template <int Dim, class Real>
 void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                  const PairLoopSetup& s, std::vector<double>& rho);
+                  const PairLoopSetup& s, PairScratch<Dim, Real>& scratch,
+                  std::vector<double>& rho);
 
 // Accelerations of the liquid particles (solids get zero: they are kinematic).
 template <int Dim, class Real>
 void force_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                const PairLoopSetup& s, const PreparedForces& forces, std::vector<Vec<Dim>>& a);
+                const PairLoopSetup& s, const PreparedForces& forces,
+                PairScratch<Dim, Real>& scratch, std::vector<Vec<Dim>>& a);
 
 }  // namespace dca::core

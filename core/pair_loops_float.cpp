@@ -2,8 +2,9 @@
 
 namespace dca::core {
 template void density_loop<2, float>(const CellList<2>&, const PackedParticles<2, float>&,
-                                     const PairLoopSetup&, std::vector<double>&);
+                                     const PairLoopSetup&, PairScratch<2, float>&,
+                                     std::vector<double>&);
 template void force_loop<2, float>(const CellList<2>&, const PackedParticles<2, float>&,
                                    const PairLoopSetup&, const PreparedForces&,
-                                   std::vector<Vec<2>>&);
+                                   PairScratch<2, float>&, std::vector<Vec<2>>&);
 }  // namespace dca::core

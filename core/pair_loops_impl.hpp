@@ -127,12 +127,6 @@ void for_each_colour(const CellList<Dim>& cells, int threads, Fn&& fn) {
   }
 }
 
-// Zeroed reaction arrays of n entries per component (reused across calls).
-template <class Real, std::size_t N>
-void clear_reactions(std::array<std::vector<Real>, N>& react, std::size_t n) {
-  for (auto& a : react) a.assign(n, Real(0));
-}
-
 // The reactions one cell's particles give to the ranges ahead of them, summed
 // in a buffer of the thread's own before they are added to the particles'
 // entries (flush). A vector lane past a range's end then writes to the
@@ -227,11 +221,11 @@ void density_cell(long c, const CellList<Dim>& cells, const PackedParticles<Dim,
 
 template <int Dim, class Real>
 void density_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                  const PairLoopSetup& s, std::vector<double>& rho) {
+                  const PairLoopSetup& s, PairScratch<Dim, Real>& scratch,
+                  std::vector<double>& rho) {
   static_assert(Dim >= 2 && Dim <= 3);
-  thread_local std::vector<Real> react;
-  react.assign(q.m.size(), Real(0));
-  Real* RS = react.data();
+  scratch.rho_react.assign(q.m.size(), Real(0));
+  Real* RS = scratch.rho_react.data();
   for_each_colour(cells, s.threads, [&](long, long c) { density_cell(c, cells, q, s, RS); });
   const long n = static_cast<long>(rho.size());
 #pragma omp parallel for schedule(static) num_threads(s.threads)
@@ -389,10 +383,11 @@ struct LoopData {
         h(Real(s.h)) {}
 };
 
-// Liquid particle i's acceleration from the pairs it takes (RowWindows::window:
-// the liquid neighbours after it, every solid one), with the forms of level
-// kLevel; each liquid neighbour j gets the reaction -(m_i / m_j) of the pair's
-// term in d.R. That holds because every form's term between two liquid
+// Liquid particle i's acceleration from the pairs it takes (RowWindows::split:
+// the neighbours ahead of it, and the solids behind it), with the forms of
+// level kLevel; each neighbour ahead gets the reaction -(m_i / m_j) times the
+// pair's term in its cell's CellReactions (solids' entries are never read).
+// That holds because every form's term between two liquid
 // particles is m_j times a function symmetric in i and j, times x_ij or v_ij
 // (the forms with a per-particle value act only against solids, which get no
 // reaction). The order of every sum below is the order of the results' bits:
@@ -605,13 +600,10 @@ void near_solids(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q
 
 template <int Dim, class Real, class... F>
 void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                      const PairLoopSetup& s, std::vector<Vec<Dim>>& acc_out, const F&... forms) {
-  // Reused across calls, so the step loop does not allocate (named through
-  // references: the worker threads would see their own thread_locals).
-  thread_local std::vector<char> near_store;
-  thread_local std::array<std::vector<Real>, Dim> react_store;
-  std::vector<char>& near = near_store;
-  std::array<std::vector<Real>, Dim>& react = react_store;
+                      const PairLoopSetup& s, PairScratch<Dim, Real>& scratch,
+                      std::vector<Vec<Dim>>& acc_out, const F&... forms) {
+  std::vector<char>& near = scratch.near;
+  auto& react = scratch.react;
   // Reach of any form's wall terms (the cells' split), and of the forms that
   // act only against solids (the particles' split within near cells).
   double reach = 0, solid_only_reach = 0;
@@ -621,7 +613,7 @@ void force_loop_forms(const CellList<Dim>& cells, const PackedParticles<Dim, Rea
                            : solid_only_reach),
    ...);
   near_solids(cells, q, reach, near);
-  clear_reactions(react, q.m.size());
+  for (auto& a : react) a.assign(q.m.size(), Real(0));
   // The particle split pays where a solid-only form carries per-pair sums (the
   // interfacial force: five reductions and a division on every pair); the wall
   // repulsion alone costs less than the search for the nearest solid (measured,
@@ -670,9 +662,11 @@ void dispatch_forms(const PreparedForces& forces, Fn&& fn, const Done&... done) 
 
 template <int Dim, class Real>
 void force_loop(const CellList<Dim>& cells, const PackedParticles<Dim, Real>& q,
-                const PairLoopSetup& s, const PreparedForces& forces, std::vector<Vec<Dim>>& a) {
-  dispatch_forms<0>(
-      forces, [&](const auto&... forms) { force_loop_forms<Dim, Real>(cells, q, s, a, forms...); });
+                const PairLoopSetup& s, const PreparedForces& forces,
+                PairScratch<Dim, Real>& scratch, std::vector<Vec<Dim>>& a) {
+  dispatch_forms<0>(forces, [&](const auto&... forms) {
+    force_loop_forms<Dim, Real>(cells, q, s, scratch, a, forms...);
+  });
 }
 
 }  // namespace dca::core

@@ -67,6 +67,12 @@ struct Particles {
     });
   }
 
+  // Capacity down to the size: a field grown by add() holds up to twice its
+  // particles (64 % more at 1e4 particles), and permute() hands that buffer on.
+  void shrink_to_fit() {
+    for_each_field([](auto& field) { field.shrink_to_fit(); });
+  }
+
   std::size_t scratch_bytes() const {
     return s_vec_.capacity() * sizeof(V) + s_dbl_.capacity() * sizeof(double) +
            s_phase_.capacity() * sizeof(Phase) + s_id_.capacity() * sizeof(std::uint32_t);

@@ -58,6 +58,7 @@ Simulation<Dim>::Simulation(const Scene& input) : scene_(mass_scaled(input)) {
   setup_.threads = threads();
   prepare_forces();
   build_particles();
+  p_.shrink_to_fit();
   if (scene.periodic_x) set_periodic_x(*scene.periodic_x);
   if (scene.density == DensityMethod::continuity)
     for (auto& r : p_.rho) r = scene.material.rho0;  // the lattice is at rest at rho0
@@ -181,12 +182,18 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   if (!wall_frames_.depth.empty()) q.pack_wall_frame(p_, wall_frames_);
   times_.neighbours += seconds_since(t0);
   t0 = Clock::now();
-  if (density) density_loop(cells_, q, setup_, p_.rho);
+  auto& scratch = [this]() -> PairScratch<Dim, Real>& {
+    if constexpr (std::is_same_v<Real, float>)
+      return scratch_f_;
+    else
+      return scratch_d_;
+  }();
+  if (density) density_loop(cells_, q, setup_, scratch, p_.rho);
   compute_pressure();
   q.pack_pressure(p_);
   times_.density += seconds_since(t0);
   t0 = Clock::now();
-  force_loop(cells_, q, setup_, forces_, p_.a);
+  force_loop(cells_, q, setup_, forces_, scratch, p_.a);
   times_.forces += seconds_since(t0);
 }
 
@@ -242,6 +249,7 @@ std::size_t Simulation<Dim>::bytes() const {
        sizeof(double);
   b += p.phase.capacity() * sizeof(Phase) + p.id.capacity() * sizeof(std::uint32_t);
   b += p.scratch_bytes();
+  b += scratch_d_.bytes() + scratch_f_.bytes();
   return b + cells_.bytes() + packed_d_.bytes() + packed_f_.bytes();
 }
 
