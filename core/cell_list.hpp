@@ -207,8 +207,10 @@ class CellList {
   std::size_t bytes() const {
     return cell_of_.capacity() * sizeof(std::uint32_t) +
            (cell_start_.capacity() + fill_.capacity() + order_.capacity()) * sizeof(std::uint32_t) +
-           keys_.capacity() * sizeof(TileKey) + colour_cells_.capacity() * sizeof(long) +
-           (colour_tile_.capacity() + tile_start_.capacity()) * sizeof(std::size_t);
+           (grid_cells_.capacity() + grid_tile_start_.capacity()) * sizeof(std::uint32_t) +
+           colour_cells_.capacity() * sizeof(long) +
+           (grid_colour_tile_.capacity() + colour_tile_.capacity() + tile_start_.capacity()) *
+               sizeof(std::size_t);
   }
 
  private:
@@ -288,19 +290,23 @@ class CellList {
     a.classes = a.count == 1 ? 1 : (a.odd_wrap ? 3 : 2);
     return a;
   }
-  // Orders the non-empty cells by (colour, tile, cell) and fills the offsets.
-  void sort_by_colour() {
+  // Every cell in (colour, tile, cell) order, with each tile's start and
+  // each colour's first tile: they depend on the grid's shape alone, so they
+  // are made again only when it changes.
+  void tile_grid() {
     std::array<TileAxis, Dim> axes;
-    long ntile = 1;
     int ncolour = 1;
-    for (int d = 0; d < Dim; ++d) {
-      axes[d] = tile_axis(d);
-      ntile *= axes[d].count;
-      ncolour *= axes[d].classes;
-    }
-    keys_.clear();
+    for (int d = 0; d < Dim; ++d) axes[d] = tile_axis(d), ncolour *= axes[d].classes;
+    struct Key {
+      int colour;
+      long tile, cell;
+      bool operator<(const Key& o) const {
+        return std::tie(colour, tile, cell) < std::tie(o.colour, o.tile, o.cell);
+      }
+    };
+    std::vector<Key> keys;
+    keys.reserve(static_cast<std::size_t>(cell_count()));
     for (long c = 0; c < cell_count(); ++c) {
-      if (cell_start_[c] == cell_start_[c + 1]) continue;
       long rest = c, tile = 0, tile_base = 1;
       int colour = 0, colour_base = 1;
       for (int d = 0; d < Dim; ++d) {
@@ -311,22 +317,46 @@ class CellList {
         tile += t * tile_base, tile_base *= axes[d].count;
         colour += cls * colour_base, colour_base *= axes[d].classes;
       }
-      keys_.push_back({colour, tile, c});
+      keys.push_back({colour, tile, c});
     }
-    std::sort(keys_.begin(), keys_.end());  // c ascending within a tile
-    colour_cells_.resize(keys_.size());
-    colour_tile_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
-    tile_start_.clear();
-    for (std::size_t t = 0; t < keys_.size(); ++t) {
-      colour_cells_[t] = keys_[t].cell;
-      if (t == 0 || keys_[t].tile != keys_[t - 1].tile || keys_[t].colour != keys_[t - 1].colour) {
-        tile_start_.push_back(t);
-        ++colour_tile_[keys_[t].colour + 1];
+    std::sort(keys.begin(), keys.end());
+    grid_cells_.resize(keys.size());
+    grid_tile_start_.clear();
+    grid_colour_tile_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
+    for (std::size_t t = 0; t < keys.size(); ++t) {
+      grid_cells_[t] = static_cast<std::uint32_t>(keys[t].cell);
+      if (t == 0 || keys[t].tile != keys[t - 1].tile) {
+        grid_tile_start_.push_back(static_cast<std::uint32_t>(t));
+        ++grid_colour_tile_[keys[t].colour + 1];
       }
     }
-    tile_start_.push_back(keys_.size());
+    grid_tile_start_.push_back(static_cast<std::uint32_t>(keys.size()));
+    for (int k = 0; k < ncolour; ++k) grid_colour_tile_[k + 1] += grid_colour_tile_[k];
+    tiled_dims_ = dims_, tiled_k_ = k_, tiled_periodic_ = periodic_;
+  }
+  // The non-empty cells in the grid's tile order, and the offsets of the
+  // tiles that hold any.
+  void sort_by_colour() {
+    if (grid_cells_.size() != static_cast<std::size_t>(cell_count()) || tiled_dims_ != dims_ ||
+        tiled_k_ != k_ || tiled_periodic_ != periodic_)
+      tile_grid();
+    const int ncolour = static_cast<int>(grid_colour_tile_.size()) - 1;
+    colour_cells_.clear();
+    tile_start_.clear();
+    colour_tile_.assign(static_cast<std::size_t>(ncolour) + 1, 0);
+    for (int k = 0; k < ncolour; ++k)
+      for (std::size_t u = grid_colour_tile_[k]; u < grid_colour_tile_[k + 1]; ++u) {
+        const std::size_t first = colour_cells_.size();
+        for (std::uint32_t t = grid_tile_start_[u]; t < grid_tile_start_[u + 1]; ++t) {
+          const std::uint32_t c = grid_cells_[t];
+          if (cell_start_[c] != cell_start_[c + 1]) colour_cells_.push_back(c);
+        }
+        if (colour_cells_.size() == first) continue;
+        tile_start_.push_back(first);
+        ++colour_tile_[k + 1];
+      }
+    tile_start_.push_back(colour_cells_.size());
     for (int k = 0; k < ncolour; ++k) colour_tile_[k + 1] += colour_tile_[k];
-    (void)ntile;
   }
 
   // The extent of cell index k along axis d, unbounded past the grid's first
@@ -370,14 +400,12 @@ class CellList {
   IVec dims_ = IVec::Ones();
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> cell_start_, fill_, order_;
-  struct TileKey {
-    int colour;
-    long tile, cell;
-    bool operator<(const TileKey& o) const {
-      return std::tie(colour, tile, cell) < std::tie(o.colour, o.tile, o.cell);
-    }
-  };
-  std::vector<TileKey> keys_;
+  // The grid's tile order (tile_grid) and this build's non-empty part of it.
+  std::vector<std::uint32_t> grid_cells_, grid_tile_start_;
+  std::vector<std::size_t> grid_colour_tile_;
+  IVec tiled_dims_ = IVec::Zero();
+  int tiled_k_ = 0;
+  bool tiled_periodic_ = false;
   std::vector<long> colour_cells_;
   std::vector<std::size_t> colour_tile_, tile_start_;
 };

@@ -14,6 +14,22 @@
 
 namespace dca::core {
 
+// The pair loops' working arrays (core/pair_loops_impl.hpp): the reactions
+// each pair adds to its other particle, and which cells have a solid within
+// reach. Kept between steps, so that a step does not allocate, and counted in
+// PackedParticles::bytes().
+template <int Dim, class Real>
+struct PairScratch {
+  std::array<std::vector<Real>, Dim> react;  // the force loop's reactions
+  std::vector<Real> rho_react;               // the density loop's
+  std::vector<char> near;                    // per cell of CellList::colour_cells
+  std::size_t bytes() const {
+    std::size_t b = rho_react.capacity() * sizeof(Real) + near.capacity();
+    for (const auto& a : react) b += a.capacity() * sizeof(Real);
+    return b;
+  }
+};
+
 template <int Dim, class Real>
 struct PackedParticles {
   std::array<std::vector<Real>, Dim> x, v;  // x relative to `origin`
@@ -27,6 +43,7 @@ struct PackedParticles {
   std::array<std::vector<Real>, Dim> wn;
   std::vector<Real> wd;
   Vec<Dim> origin = Vec<Dim>::Zero();
+  PairScratch<Dim, Real> scratch;  // written by the pair loops
   bool solids_in(std::uint32_t b, std::uint32_t e) const {
     return solids_before[e] != solids_before[b];
   }
@@ -88,23 +105,7 @@ struct PackedParticles {
     b += (m.capacity() + inv_m.capacity() + rho.capacity() + pr.capacity() + pw.capacity() +
           solid.capacity()) *
          sizeof(Real);
-    return b + solids_before.capacity() * sizeof(std::uint32_t);
-  }
-};
-
-// The pair loops' working arrays (core/pair_loops_impl.hpp): the reactions
-// each pair adds to its other particle, and which cells have a solid within
-// reach. Kept between steps, so that a step does not allocate, and counted in
-// Simulation::bytes().
-template <int Dim, class Real>
-struct PairScratch {
-  std::array<std::vector<Real>, Dim> react;  // the force loop's reactions
-  std::vector<Real> rho_react;               // the density loop's
-  std::vector<char> near;                    // per cell of CellList::colour_cells
-  std::size_t bytes() const {
-    std::size_t b = rho_react.capacity() * sizeof(Real) + near.capacity();
-    for (const auto& a : react) b += a.capacity() * sizeof(Real);
-    return b;
+    return b + solids_before.capacity() * sizeof(std::uint32_t) + scratch.bytes();
   }
 };
 

@@ -1,9 +1,9 @@
 // The two O(N x neighbours) loops of a step, on cell-sorted packed particles:
 // the summation density (Eq. 6) and the accelerations (Eqs. 9-20 with the
 // scene's forces, core/forces/force_models.hpp). Each pair is evaluated once
-// and its reaction added to the other particle, cell colour by cell colour
-// (CellList::colour_cells), so that each particle's terms arrive in a fixed
-// order: results are bit-identical for any thread count and schedule.
+// and its reaction added to the other particle, tiles of cells colour by
+// colour (CellList::colour_cells), so that each particle's terms arrive in a
+// fixed order: results are bit-identical for any thread count and schedule.
 // Instantiated for double and float (pair_loops_double.cpp, pair_loops_float.cpp).
 #pragma once
 

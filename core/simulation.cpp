@@ -182,18 +182,12 @@ void Simulation<Dim>::pair_loops(PackedParticles<Dim, Real>& q, bool density) {
   if (!wall_frames_.depth.empty()) q.pack_wall_frame(p_, wall_frames_);
   times_.neighbours += seconds_since(t0);
   t0 = Clock::now();
-  auto& scratch = [this]() -> PairScratch<Dim, Real>& {
-    if constexpr (std::is_same_v<Real, float>)
-      return scratch_f_;
-    else
-      return scratch_d_;
-  }();
-  if (density) density_loop(cells_, q, setup_, scratch, p_.rho);
+  if (density) density_loop(cells_, q, setup_, q.scratch, p_.rho);
   compute_pressure();
   q.pack_pressure(p_);
   times_.density += seconds_since(t0);
   t0 = Clock::now();
-  force_loop(cells_, q, setup_, forces_, scratch, p_.a);
+  force_loop(cells_, q, setup_, forces_, q.scratch, p_.a);
   times_.forces += seconds_since(t0);
 }
 
@@ -249,7 +243,6 @@ std::size_t Simulation<Dim>::bytes() const {
        sizeof(double);
   b += p.phase.capacity() * sizeof(Phase) + p.id.capacity() * sizeof(std::uint32_t);
   b += p.scratch_bytes();
-  b += scratch_d_.bytes() + scratch_f_.bytes();
   return b + cells_.bytes() + packed_d_.bytes() + packed_f_.bytes();
 }
 

@@ -130,8 +130,6 @@ class Simulation {
   PairLoopSetup setup_;
   PackedParticles<Dim, double> packed_d_;
   PackedParticles<Dim, float> packed_f_;
-  PairScratch<Dim, double> scratch_d_;
-  PairScratch<Dim, float> scratch_f_;
   PhaseTimes times_;
   std::vector<double> drho_;
   double search_radius_ = 0, h_ = 0;
