@@ -32,6 +32,16 @@ if(DCA_MPI)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Position-independent code everywhere: the Python module (cli/python) is a
+# shared object that links the same static libraries as the dca executable,
+# so both run one and the same machine code. Without semantic interposition
+# -fPIC inlines as the default -fPIE does (the pair loops are unchanged).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fno-semantic-interposition DCA_HAS_NO_SEMANTIC_INTERPOSITION)
+if(DCA_HAS_NO_SEMANTIC_INTERPOSITION)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 # sqrt() that never sets errno: otherwise every sqrt in a pair loop is a branch
 # to libm and the loop does not vectorise. Results are unchanged (dca never
 # reads errno from math functions).
@@ -40,7 +50,6 @@ add_compile_options(-fno-math-errno)
 # them (AVX-512 on the EPYC this project is measured on). Results are then
 # reproducible per machine type and thread count; OFF builds portable binaries.
 option(DCA_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
-include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native DCA_HAS_MARCH_NATIVE)
 if(DCA_NATIVE AND DCA_HAS_MARCH_NATIVE)
   add_compile_options(-march=native)
@@ -74,6 +83,33 @@ add_subdirectory(calibration)
 add_subdirectory(db)
 add_subdirectory(studies)
 add_subdirectory(cli)
+
+# The Python module (pybind11, numpy and pandas from Debian). Built for
+# Debian's interpreter, the one whose python3-numpy and python3-pandas it
+# uses, unless DCA_PYTHON_EXECUTABLE names another.
+option(DCA_PYTHON "Build the Python module dca (needs pybind11-dev)" ON)
+if(EXISTS /usr/bin/python3)
+  set(DCA_PYTHON_DEFAULT /usr/bin/python3)
+else()
+  find_program(DCA_PYTHON_DEFAULT python3)
+endif()
+set(DCA_PYTHON_EXECUTABLE ${DCA_PYTHON_DEFAULT} CACHE FILEPATH "Python the module is built for")
+if(DCA_PYTHON)
+  set(Python_EXECUTABLE ${DCA_PYTHON_EXECUTABLE})
+  find_package(Python COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python_FOUND)
+    # Debian's site directory for a prefix (/usr/local/lib/python3.11/dist-packages).
+    set(DCA_PYTHON_INSTALL_DIR
+        lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages
+        CACHE STRING "Where cmake --install puts the Python package dca (relative to the prefix)")
+    add_subdirectory(cli/python)
+    message(STATUS "dca: Python module for ${Python_EXECUTABLE} (${Python_VERSION})")
+  else()
+    message(STATUS "dca: no pybind11 or Python headers: Python module off (scripts/setup.sh)")
+  endif()
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -8,10 +8,9 @@
 
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
-#include "core/physics_version.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
-#include "core/version.hpp"
+#include "studies/run_json.hpp"
 
 using nlohmann::json;
 
@@ -48,22 +47,8 @@ int cmd_run(const std::string& path, const std::vector<std::string>& sets,
   const auto r = sim.run(std::ref(pp));
   pp.done();
   if (!samples_csv.empty()) write_samples_csv(samples_csv, r);
-  json j = {{"scene", scene.name},
-            {"termination", dca::core::to_string(r.reason)},
-            {"detail", r.detail},
-            {"steps", r.steps},
-            {"t", r.t},
-            {"wall_s", r.wall_s},
-            {"particles", r.particles},
-            {"neighbours_mean", r.neighbours_mean},
-            {"steps_per_s", r.steps / std::max(r.wall_s, 1e-9)}};
-  j["engine"] = {{"version", dca::core::version()},
-                 {"physics_version", dca::core::kPhysicsVersion},
-                 {"git_hash", dca::core::git_hash()}};
-  j["warnings"] = r.warnings;
+  const json j = studies::run_to_json(scene, r);
   for (const auto& w : r.warnings) std::fprintf(stderr, "dca: warning: %s\n", w.c_str());
-  for (const auto& [k, v] : r.summary) j[k] = v;
-  if (const auto* tube = scene.probe<dca::core::TubeProbeSpec>()) j["gamma"] = tube->gamma;
   if (c.json_out) {
     std::cout << j.dump(2) << "\n";
   } else {

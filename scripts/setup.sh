@@ -8,6 +8,10 @@ packages=(
   libsqlite3-dev sqlite3 nlohmann-json3-dev
   catch2 libcli11-dev libbenchmark-dev libomp-dev
   python3 python3-matplotlib
+  # The Python module (cli/python) and its tests: pybind11, the interpreter's
+  # headers, numpy and pandas; pytest; the example notebook's headless runner.
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest
+  python3-nbclient python3-nbformat python3-ipykernel
   # Style checks (scripts/lint.sh): C++ formatting and the reports' Python.
   clang-format python3-flake8
   # The sanitizer build and the fuzz targets (scripts/sanitize.sh): clang with

@@ -8,7 +8,7 @@ target_link_libraries(dca_study_plan PUBLIC dca_scene_io dca_db dca_version)
 add_library(dca_studies surface_tension.cpp contact_angle.cpp study_runner.cpp tube_fits.cpp
             eta_star_inversion.cpp stability_suite.cpp mpi_study.cpp run_message.cpp
             run_execution.cpp study.cpp calibration_study.cpp inversion_study.cpp
-            multi_inversion.cpp multi_inversion_study.cpp cost_model.cpp)
+            multi_inversion.cpp multi_inversion_study.cpp cost_model.cpp run_json.cpp)
 target_link_libraries(dca_studies PUBLIC dca_study_plan dca_core dca_scene_io dca_calibration
                       dca_db OpenMP::OpenMP_CXX)
 if(MPI_C_FOUND)
