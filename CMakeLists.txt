@@ -78,6 +78,12 @@ if(DCA_SANITIZE)
   endif()
 endif()
 
+# Every library's headers are included as "core/...", "studies/...": from the
+# source tree when building, from PREFIX/include/dca once installed.
+include(GNUInstallDirs)
+set(DCA_INCLUDE_DIRS $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/dca>)
+
 add_subdirectory(core)
 add_subdirectory(calibration)
 add_subdirectory(db)
@@ -110,6 +116,47 @@ if(DCA_PYTHON)
     message(STATUS "dca: no pybind11 or Python headers: Python module off (scripts/setup.sh)")
   endif()
 endif()
+
+# cmake --install: the dca executable, the libraries and their headers, and a
+# CMake package (find_package(dca) gives dca::core, dca::scene_io,
+# dca::calibration, dca::db, dca::study_plan, dca::studies; examples/cpp).
+set(DCA_LIBRARIES core_headers version core scene_io calibration db study_plan studies)
+foreach(lib ${DCA_LIBRARIES})
+  set_target_properties(dca_${lib} PROPERTIES EXPORT_NAME ${lib})
+  list(APPEND DCA_LIBRARY_TARGETS dca_${lib})
+endforeach()
+install(TARGETS dca RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${DCA_LIBRARY_TARGETS} EXPORT dcaTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(dir core calibration db studies)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dca/${dir}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+set(DCA_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dca)
+install(EXPORT dcaTargets NAMESPACE dca:: DESTINATION ${DCA_CONFIG_DIR})
+set(DCA_FIND_MPI "")
+if(MPI_C_FOUND)
+  set(DCA_FIND_MPI "enable_language(C)\nfind_dependency(MPI COMPONENTS C)")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/dcaConfig.cmake @ONLY CONTENT [=[
+# dca's CMake package: find_package(dca) and link dca::core (the engine),
+# dca::scene_io (scene JSON), dca::studies (studies and the store), ...
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(OpenMP COMPONENTS CXX)
+find_dependency(nlohmann_json 3)
+find_dependency(Ceres)
+find_dependency(NLopt)
+find_dependency(SQLite3)
+@DCA_FIND_MPI@
+include(${CMAKE_CURRENT_LIST_DIR}/dcaTargets.cmake)
+]=])
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/dcaConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/dcaConfig.cmake ${CMAKE_BINARY_DIR}/dcaConfigVersion.cmake
+        DESTINATION ${DCA_CONFIG_DIR})
 
 include(CTest)
 if(BUILD_TESTING)

@@ -24,11 +24,15 @@ int main(int argc, char** argv) {
       "dca: dynamic contact angle studies with a modified SPH model (Bao et al., "
       "arXiv:1804.02770)"};
   app.require_subcommand(1);
+  // CLI11 answers the version flag before it checks for a subcommand.
+  app.set_version_flag("--version", version_line(),
+                       "print the engine version, physics version, git hash and build type");
   Common c;
   const std::vector<Verb> verbs = {
       add_run(app, c),           add_calibrate(app, c), add_study(app, c),  add_fit(app, c),
       add_correlations(app, c),  add_invert(app, c),    add_export(app, c), add_report(app, c),
-      add_force_profile(app, c), add_params(app, c),    add_bench(app, c),  add_selftest(app, c)};
+      add_force_profile(app, c), add_params(app, c),    add_bench(app, c),  add_selftest(app, c),
+      add_completion(app),       add_man(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

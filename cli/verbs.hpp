@@ -36,6 +36,14 @@ Verb add_force_profile(CLI::App& app, Common& c);
 Verb add_params(CLI::App& app, Common& c);
 Verb add_bench(CLI::App& app, Common& c);
 Verb add_selftest(CLI::App& app, Common& c);
+// completion and man walk `app` when they run, so they see every verb and flag
+// registered before or after them.
+Verb add_completion(CLI::App& app);
+Verb add_man(CLI::App& app);
+
+// What dca --version prints: engine version, physics version, git hash, build
+// type, on one line.
+std::string version_line();
 
 // Opens (creating it and its folder if absent) the store a verb writes.
 db::Store open_store(const std::string& path);

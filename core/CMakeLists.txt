@@ -12,7 +12,7 @@ add_custom_target(dca_version_file
 # without running it (dca_scene_io, the study planner, the parsers' fuzz
 # targets and sanitizer tests) builds without the pair loops.
 add_library(dca_core_headers INTERFACE)
-target_include_directories(dca_core_headers INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(dca_core_headers INTERFACE ${DCA_INCLUDE_DIRS})
 target_link_libraries(dca_core_headers INTERFACE Eigen3::Eigen)
 add_library(dca_version ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 add_dependencies(dca_version dca_version_file)

@@ -3,7 +3,7 @@
 # dca_study_plan: specs, planning and hashes, which read scenes but run none
 # (so the spec parser's fuzz target and sanitizer tests build without the engine).
 add_library(dca_study_plan study_spec.cpp planner.cpp sha256.cpp calibration_json.cpp)
-target_include_directories(dca_study_plan PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dca_study_plan PUBLIC ${DCA_INCLUDE_DIRS})
 target_link_libraries(dca_study_plan PUBLIC dca_scene_io dca_db dca_version)
 add_library(dca_studies surface_tension.cpp contact_angle.cpp study_runner.cpp tube_fits.cpp
             eta_star_inversion.cpp stability_suite.cpp mpi_study.cpp run_message.cpp

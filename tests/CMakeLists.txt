@@ -149,6 +149,31 @@ if(DCA_SANITIZE)
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
 endif()
 
+# The Python module (cli/python) under pytest: its results against the CLI's.
+if(TARGET _dca)
+  add_test(NAME "Python: the dca module under pytest (tests/python)"
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   DCA_EXE=$<TARGET_FILE:dca> DCA_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   PYTHONDONTWRITEBYTECODE=1
+                   ${DCA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/tests/python
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  # Installed: the executable, find_package(dca) from examples/cpp, the module.
+  add_test(NAME "Install: cmake --install, find_package(dca) from examples/cpp, the module"
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${DCA_PYTHON_EXECUTABLE})
+  # The example notebook, executed headless with its outputs kept cleared.
+  add_test(NAME "Notebook: examples/calibrate_sweep_fit.ipynb executes headless"
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   DCA_SOURCE_DIR=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
+                   ${DCA_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/run_notebook.py
+                   ${PROJECT_SOURCE_DIR}/examples/calibrate_sweep_fit.ipynb)
+  # The longest tests here: started first, so that they do not run alone at the end.
+  set_tests_properties("Python: the dca module under pytest (tests/python)"
+    "Install: cmake --install, find_package(dca) from examples/cpp, the module"
+    "Notebook: examples/calibrate_sweep_fit.ipynb executes headless" PROPERTIES COST 1000)
+endif()
+
 # Distributed studies: the MPI tests start mpirun (tests/test_mpi_study.cpp),
 # where it can start two processes here (checked once at configure time: a
 # container without the shared memory or host name Open MPI needs says so
@@ -175,3 +200,8 @@ add_test(NAME "CLI: under mpirun only dca study runs; other verbs are refused"
                  $<TARGET_FILE:dca> run ${PROJECT_SOURCE_DIR}/scenes/free_droplet_quick.json)
 set_tests_properties("CLI: under mpirun only dca study runs; other verbs are refused" PROPERTIES
   PASS_REGULAR_EXPRESSION "only 'dca study' runs distributed")
+
+# The installed-tool conventions: dca --version without a verb, the bash
+# completion and the man page generated from the verbs' own table.
+add_test(NAME "CLI: dca --version, dca completion bash and dca man follow the installed-tool conventions"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli_conventions_test.sh $<TARGET_FILE:dca>)

@@ -92,8 +92,7 @@ py::dict samples_columns(const std::vector<dca::core::Sample>& samples) {
     for (const auto& [k, v] : s.values)
       if (col.emplace(k, keys.size()).second) keys.push_back(k);
   const std::size_t n = samples.size();
-  std::vector<std::vector<double>> cols(keys.size(),
-                                        std::vector<double>(n, std::nan("")));
+  std::vector<std::vector<double>> cols(keys.size(), std::vector<double>(n, std::nan("")));
   std::vector<double> t(n);
   std::vector<std::int64_t> step(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -248,8 +247,7 @@ dca::calibration::FitSpace space_of(const std::string& s) {
 std::string fit_store(const std::string& db_path, const std::optional<std::string>& study,
                       std::optional<double> eta_star, std::optional<double> theta_s_adv,
                       std::optional<double> theta_s_rec, const std::string& form,
-                      const std::string& space, double ca_min, double huber,
-                      double sigma_floor) {
+                      const std::string& space, double ca_min, double huber, double sigma_floor) {
   if (!std::filesystem::exists(db_path))
     throw std::invalid_argument("db: '" + db_path + "' does not exist");
   for (const auto& t : {theta_s_adv, theta_s_rec})
@@ -303,9 +301,9 @@ py::dict fit_power_law(const std::vector<double>& ca, const std::vector<double>&
 
 std::string invert(const std::string& db_path, const std::string& target,
                    const std::vector<std::string>& params, const std::string& direction,
-                   const std::string& study, std::optional<double> eta,
-                   std::optional<double> gamma, const std::string& verify, int refine,
-                   std::optional<double> value_max, int threads) {
+                   const std::string& study, std::optional<double> eta, std::optional<double> gamma,
+                   const std::string& verify, int refine, std::optional<double> value_max,
+                   int threads) {
   if (!std::filesystem::exists(db_path))
     throw std::invalid_argument("db: '" + db_path +
                                 "' does not exist (run dca.study and dca.fit first)");
