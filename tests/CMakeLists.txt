@@ -162,10 +162,12 @@ if(TARGET _dca)
   add_test(NAME "Install: cmake --install, find_package(dca) from examples/cpp, the module"
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${CMAKE_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR} ${DCA_PYTHON_EXECUTABLE})
-  # The example notebook, executed headless with its outputs kept cleared.
+  # The example notebook, executed headless with its outputs kept cleared; one
+  # thread per run (dca would take both cores, beside another test: 329 s).
   add_test(NAME "Notebook: examples/calibrate_sweep_fit.ipynb executes headless"
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                    DCA_SOURCE_DIR=${PROJECT_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1
+                   DCA_NOTEBOOK_THREADS=1
                    ${DCA_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/run_notebook.py
                    ${PROJECT_SOURCE_DIR}/examples/calibrate_sweep_fit.ipynb)
   # The longest tests here: started first, so that they do not run alone at the end.

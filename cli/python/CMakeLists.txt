@@ -7,6 +7,8 @@ set(DCA_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/dca)
 # differently from the executable's (the libraries are shared object code).
 pybind11_add_module(_dca MODULE NO_EXTRAS module.cpp)
 target_link_libraries(_dca PRIVATE dca_studies dca_scene_io)
+# Named in the error an interpreter without numpy gets on import.
+target_compile_definitions(_dca PRIVATE DCA_BUILT_FOR_PYTHON="${Python_EXECUTABLE}")
 set_target_properties(_dca PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${DCA_PYTHON_PACKAGE_DIR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -357,6 +357,7 @@ PYBIND11_MODULE(_dca, m) {
     d["git_hash"] = dca::core::git_hash();
     d["build_type"] = dca::core::build_type();
     d["schema_version"] = dca::db::schema_migrations().size();
+    d["python"] = DCA_BUILT_FOR_PYTHON;
     return d;
   });
   m.def("resolve_scene", &resolve_scene);

@@ -181,29 +181,47 @@ def test_correlations_match_the_cli():
         dca.correlations(200, ca)
 
 
-def test_fit_of_a_short_tube_sweep(tmp_path):
-    """Three short advancing runs (3 x ~2000 steps), fitted from the store."""
+def test_fit_and_inversion_of_a_short_tube_sweep(tmp_path):
+    """Six short advancing runs (2 eta* x 3 speeds, ~2000 steps each),
+    fitted from the store, then a lab curve inverted on the two fits."""
     spec = {
         "name": "py_tube",
         "scene": TUBE,
         "set": {"numerics.pair_precision": "float",
                 "substrate.settle": 0.002, "substrate.ramp": 0.001,
                 "substrate.travel": 0.0006,
-                "probes.tube.skip_travel": 0.0002,
-                "forces.interfacial_viscosity.eta_star": 0.003},
-        "vary": [{"param": "speed", "values": [0.04, 0.08, 0.12]}],
+                "probes.tube.skip_travel": 0.0002},
+        "vary": [{"param": "eta_star", "values": [0, 0.003]},
+                 {"param": "speed", "values": [0.04, 0.08, 0.12]}],
     }
     db = tmp_path / "tube.db"
-    out = dca.study(spec, db)
-    assert out["ran"] == 3 and out["failed"] == 0
+    # One thread per run: two at a time beside another test, not four.
+    out = dca.study(spec, db, threads=1)
+    assert out["ran"] == 6 and out["failed"] == 0
     runs = dca.Store(db).runs(study="py_tube")
     assert runs["theta_d"].notna().all()
+    assert sorted(set(runs["substrate.speed"])) == [0.04, 0.08, 0.12]
+    with pytest.raises(ValueError) as e:
+        dca.invert(os.path.join(SRC, "studies", "examples",
+                                "jiang_advancing.csv"), db, study="py_tube")
+    assert "power-law fit" in str(e.value)  # none fitted yet
     fits = dca.fit(db, study="py_tube", theta_s_adv=67.0, ca_min=1e-4)
-    assert len(fits) == 1
-    f = fits[0]
-    assert f["direction"] == "advancing" and f["n"] == 3
-    assert math.isfinite(f["A"]) and math.isfinite(f["B"])
-    assert len(dca.Store(db).fits()) == 1
+    assert [f["eta_star"] for f in fits] == [0, 0.003]
+    for f in fits:
+        assert f["direction"] == "advancing" and f["n"] == 3
+        assert math.isfinite(f["A"]) and math.isfinite(f["B"])
+    assert len(dca.Store(db).fits()) == 2
+    inv = dca.invert(os.path.join(SRC, "studies", "examples",
+                                  "jiang_advancing.csv"), db, study="py_tube")
+    cli_inv = cli("invert", "--target", os.path.join(
+        SRC, "studies", "examples", "jiang_advancing.csv"), "--db", str(db),
+        "--study", "py_tube", "--json", "-q")
+    assert inv["eta_star"] == cli_inv["eta_star"]
+    assert inv["misfit"] == cli_inv["misfit"] and math.isfinite(inv["misfit"])
+    with pytest.raises(dca.LabCurveError) as e:
+        dca.invert(os.path.join(SRC, "tests", "data", "bad_lab.csv"), db,
+                   study="py_tube")
+    assert "bad_lab.csv:3: column theta_d" in str(e.value)
     with pytest.raises(ValueError) as e:
         dca.fit(db, study="absent")
     assert "absent" in str(e.value)

@@ -31,10 +31,21 @@ __all__ = [
 _info = _dca.version_info()
 __version__ = _info["version"]
 
+try:
+    import numpy  # noqa: F401  (samples and particles are numpy arrays)
+except ImportError:
+    import sys
+    raise ImportError(
+        f"dca needs numpy, which {sys.executable} does not have: this dca "
+        f"was built for {_info['python']} (Debian's python3-numpy and "
+        f"python3-pandas); run that interpreter, or rebuild with "
+        f"-DDCA_PYTHON_EXECUTABLE=...") from None
+
 
 def version():
     """The engine's identity: version, physics_version, git_hash,
-    build_type and the store's schema_version."""
+    build_type, the store's schema_version and the Python it was built
+    for."""
     return dict(_info)
 
 
