@@ -1,8 +1,13 @@
 // dca study SPEC: a study (or suite of studies) through studies::run_study,
 // locally or as rank 0 of an MPI job; prints the plan or the summary.
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -21,6 +26,53 @@ using nlohmann::json;
 
 namespace dca::cli {
 namespace {
+
+// The first SIGINT or SIGTERM asks the study to stop (studies/stop_request.hpp);
+// a second SIGINT ends the process at once, which leaves the store whole
+// (each run is one transaction), as a kill does.
+studies::StopRequest g_stop;
+char g_stop_message[256];  // written before the handlers are installed
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.requested()) {
+    if (sig == SIGINT) {
+      std::signal(SIGINT, SIG_DFL);
+      std::raise(SIGINT);
+    }
+    return;
+  }
+  g_stop.request(sig);
+  [[maybe_unused]] const auto n = write(STDERR_FILENO, g_stop_message, std::strlen(g_stop_message));
+}
+
+// SIGINT and SIGTERM ask g_stop while a study runs; the previous actions
+// come back after it.
+class StopSignals {
+ public:
+  explicit StopSignals(double grace_s) {
+    g_stop.grace_s = grace_s;
+    std::snprintf(g_stop_message, sizeof g_stop_message,
+                  "\ndca: stopping: no new runs; a run in flight finishes if it will within %g s "
+                  "(--grace), else it is abandoned (Ctrl-C again: stop at once)\n",
+                  grace_s);
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
 
 void print_plan(const studies::StudyOutcome& o) {
   const auto& plan = o.plan;
@@ -101,12 +153,15 @@ void print_report(const studies::StudyOutcome& o, const std::string& db_path) {
         "%zu stored run(s) ended unstable (a rerun reuses them: the engine is "
         "deterministic; change the scene to retry)\n",
         o.unstable);
-  std::printf("%5s %7s %-7s %-14s %9s  %-44s %s\n", "run", "run_id", "status", "termination",
+  std::printf("%5s %7s %-9s %-14s %9s  %-44s %s\n", "run", "run_id", "status", "termination",
               "wall [s]", "result", "point");
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const auto& r = rep.outcomes[k];
-    std::printf("%5zu %7lld %-7s %-14s %9.1f  %-44s %s\n", k + 1, static_cast<long long>(r.run_id),
-                studies::to_string(r.status), core::to_string(r.result.reason), r.result.wall_s,
+    const bool ended =
+        r.status != studies::RunStatus::not_run && r.status != studies::RunStatus::abandoned;
+    std::printf("%5zu %7lld %-9s %-14s %9.1f  %-44s %s\n", k + 1, static_cast<long long>(r.run_id),
+                studies::to_string(r.status), ended ? core::to_string(r.result.reason) : "-",
+                r.result.wall_s,
                 (r.error.empty() || r.run_id ? headline(r.result) : r.error).c_str(),
                 point_text(plan.runs[k].point).c_str());
   }
@@ -130,6 +185,7 @@ json study_step(const studies::StudySpec& spec, db::Store& store, const std::str
   opt.jobs = jobs;
   opt.threads = static_cast<int>(c.threads);
   opt.remote = remote;
+  opt.stop = &g_stop;
   const auto out =
       studies::run_study(spec, store, opt, study_progress(spec.name, !c.quiet, db_path));
   if (!plan_only) study_finished(out, !c.quiet);
@@ -164,6 +220,7 @@ struct StudyArgs {
   bool plan_only = false;
   int jobs = 0;
   double worker_timeout = 600;
+  double grace = 5;
 };
 
 // The exit code: 1 for a calibration that could not be fitted, 2 for failed
@@ -172,6 +229,43 @@ int study_rc(const StudyArgs& a, const json& j) {
   if (a.plan_only) return 0;
   if (j.contains("calibration_error")) return 1;
   return j["failed"].get<std::size_t>() > 0 || j["unstable"].get<std::size_t>() > 0 ? 2 : 0;
+}
+
+// A shell word as typed: quoted when it holds anything but safe characters.
+std::string shell_word(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-+=/.,:@%") == std::string::npos)
+    return s;
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+// After a stop request: what the store holds of the study and the command
+// that resumes it (the same one); the exit status 128 + the signal (130 for
+// SIGINT, 143 for SIGTERM), as a shell reports a process the signal ended.
+int stopped(const StudyArgs& a, const Common& c, const json& j) {
+  std::size_t planned = 0, stored = 0, abandoned = 0, not_run = 0;
+  auto add = [&](const json& s) {
+    planned += s.value("planned", std::size_t{0});
+    abandoned += s.value("abandoned", std::size_t{0});
+    not_run += s.value("not_run", std::size_t{0});
+    if (s.contains("runs"))
+      for (const auto& r : s["runs"]) stored += r.value("run_id", std::int64_t{0}) != 0;
+  };
+  if (j.contains("steps"))
+    for (const auto& s : j["steps"]) add(s);
+  else
+    add(j);
+  std::string resume = "dca study " + shell_word(a.spec) + " --db " + shell_word(a.db);
+  if (a.jobs) resume += " --jobs " + std::to_string(a.jobs);
+  if (c.threads) resume += " --threads " + std::to_string(c.threads);
+  std::fprintf(stderr,
+               "dca: interrupted by %s: %zu of %zu planned run(s) are stored, %zu abandoned in "
+               "flight, %zu not started%s. Resume (stored runs are reused):\n  %s\n",
+               studies::signal_name(g_stop.signal()).c_str(), stored, planned, abandoned, not_run,
+               j.contains("steps") ? " (in the suite's steps begun)" : "", resume.c_str());
+  return 128 + g_stop.signal();
 }
 
 // A suite's steps in order into one store, and their sums.
@@ -206,7 +300,7 @@ int run_suite(const studies::Suite& suite, const StudyArgs& a, const Common& c,
       if (j.contains("calibration_error")) rc = 1;
     }
     steps.push_back(j);
-    if (rc) break;
+    if (rc || g_stop.requested()) break;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json out = {{"study", suite.name},
@@ -216,11 +310,13 @@ int run_suite(const studies::Suite& suite, const StudyArgs& a, const Common& c,
               {"wall_s", wall}};
   if (!a.plan_only)
     out["reused"] = reused, out["ran"] = ran, out["failed"] = failed, out["unstable"] = unstable;
+  if (g_stop.requested()) out["interrupted"] = studies::signal_name(g_stop.signal());
   if (c.json_out)
     std::cout << out.dump(2) << "\n";
   else if (!a.plan_only)
     std::printf("\nsuite %s: %zu planned, %zu reused, %zu ran, %zu failed, %.1f s\n",
                 suite.name.c_str(), planned, reused, ran, failed, wall);
+  if (g_stop.requested() && !a.plan_only) return stopped(a, c, out);
   if (rc || a.plan_only) return rc;
   return failed + unstable > 0 ? 2 : 0;
 }
@@ -242,7 +338,7 @@ int study_or_suite(const StudyArgs& a, const Common& c, studies::mpi::Session& m
     db::Store store = open_store(a.db);
     const json j = study_step(spec, store, a.db, a.plan_only, a.jobs, c, remote.get());
     if (c.json_out) std::cout << j.dump(2) << "\n";
-    rc = study_rc(a, j);
+    rc = g_stop.requested() && !a.plan_only ? stopped(a, c, j) : study_rc(a, j);
   }
   end_if_lost(mpi, remote);
   return rc;
@@ -267,6 +363,7 @@ int cmd_study(const StudyArgs& a, const Common& c) {
   if (remote && !c.quiet)
     std::fprintf(stderr, "[mpi] %d ranks: rank 0 keeps the store, %d worker rank(s) run\n",
                  mpi.size(), mpi.size() - 1);
+  const StopSignals stop_signals(a.grace);
   try {
     return study_or_suite(a, c, mpi, remote);
   } catch (const std::exception& e) {
@@ -302,6 +399,12 @@ Verb add_study(CLI::App& app, Common& c) {
                    "under mpirun --enable-recovery: seconds of silence after which a worker "
                    "rank is lost and its run goes to another")
       ->check(CLI::Range(1.0, 1e7))
+      ->capture_default_str();
+  study
+      ->add_option("--grace", a->grace,
+                   "after Ctrl-C or SIGTERM: seconds a run in flight may still take to finish "
+                   "and be stored (else it is abandoned and runs on resume)")
+      ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   add_common(study, c);
   return {study, [a, &c] { return cmd_study(*a, c); }};

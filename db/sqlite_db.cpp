@@ -2,8 +2,11 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <thread>
 
 namespace dca::db {
@@ -69,6 +72,11 @@ Database::Database(const std::string& path, int busy_timeout_ms, bool read_only)
     // power loss can drop the last transactions), at a fraction of FULL's fsyncs.
     exec("PRAGMA synchronous=NORMAL;");
     exec("PRAGMA foreign_keys=ON;");
+    // Fault injection for the full-disk test: DCA_FAULT_STORE_MAX_PAGES=N lets
+    // the file grow to N pages (SQLite then answers SQLITE_FULL, as on a full
+    // disk).
+    if (const char* n = std::getenv("DCA_FAULT_STORE_MAX_PAGES"))
+      exec("PRAGMA max_page_count=" + std::to_string(std::max(1L, std::atol(n))) + ";");
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -80,8 +88,28 @@ Database::~Database() {
   sqlite3_close(db_);
 }
 
+namespace {
+
+// What a user can do about a store that cannot be written.
+std::string remedy(sqlite3* db) {
+  switch (sqlite3_errcode(db)) {
+    case SQLITE_FULL:
+      return " (the store cannot grow: free space on its file system; every run stored before "
+             "is intact and a rerun of the same command reuses it)";
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM:
+      return " (the store or its folder is not writable here)";
+    case SQLITE_IOERR:
+      return " (an I/O error: the disk may be full or failing; every run stored before is intact)";
+  }
+  return "";
+}
+
+}  // namespace
+
 void Database::fail(const std::string& what) const {
-  throw DbError("database '" + path_ + "': " + what + ": " + sqlite3_errmsg(db_));
+  throw DbError("database '" + path_ + "': " + what + ": " + sqlite3_errmsg(db_) + remedy(db_));
 }
 
 void Database::exec(const std::string& sql) {
@@ -89,7 +117,7 @@ void Database::exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err ? err : sqlite3_errmsg(db_);
     sqlite3_free(err);
-    throw DbError("database '" + path_ + "': " + msg);
+    throw DbError("database '" + path_ + "': " + msg + remedy(db_));
   }
 }
 

@@ -107,8 +107,15 @@ std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
 
 }  // namespace
 
+namespace {
+// Thrown from the engine's progress callback to leave a run that a stop
+// request abandons; never escapes execute_run.
+struct RunAbandoned {};
+}  // namespace
+
 ExecutedRun execute_run(const PlannedRun& pr, int threads,
-                        const std::function<void(double)>& sim_time) {
+                        const std::function<void(double)>& sim_time,
+                        const std::function<bool()>& keep_going) {
   ExecutedRun e;
   RunOutcome& o = e.outcome;
   core::Scene scene = pr.scene;
@@ -118,6 +125,7 @@ ExecutedRun execute_run(const PlannedRun& pr, int threads,
     core::Simulation<2> sim(scene);
     o.result = sim.run([&](const core::Progress& p) {
       if (sim_time) sim_time(p.t);
+      if (keep_going && !keep_going()) throw RunAbandoned{};
     });
     // The report shows what a reused run would show: the stored summary.
     o.result.summary["neighbours_mean"] = o.result.neighbours_mean;
@@ -129,6 +137,11 @@ ExecutedRun execute_run(const PlannedRun& pr, int threads,
     o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
     if (o.status == RunStatus::failed) o.error = e.record->termination + ": " + o.result.detail;
     o.result.samples.clear();  // stored; the report keeps the summary
+  } catch (const RunAbandoned&) {
+    o = RunOutcome{};
+    o.status = RunStatus::abandoned;
+    o.error = "abandoned: the study was asked to stop";
+    e.record.reset();
   } catch (const core::SceneError& ex) {
     // Deterministic: the same scene is refused again, so it is stored as a
     // failed run (a resume reuses it instead of retrying forever).

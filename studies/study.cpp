@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 
 #include "core/errors.hpp"
@@ -78,6 +79,22 @@ json plan_json(const StudyOutcome& o) {
   return j;
 }
 
+}  // namespace
+
+std::string signal_name(int signal) {
+  switch (signal) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case -1:
+      return "request";
+  }
+  return "signal " + std::to_string(signal);
+}
+
+namespace {
+
 json report_json(const StudyOutcome& o, const std::string& db_path) {
   const Plan& plan = o.plan;
   const StudyReport& rep = o.report;
@@ -90,7 +107,9 @@ json report_json(const StudyOutcome& o, const std::string& db_path) {
                {"hash", plan.runs[k].hash},
                {"run_id", r.run_id},
                {"status", to_string(r.status)},
-               {"termination", core::to_string(r.result.reason)},
+               {"termination", r.status == RunStatus::not_run || r.status == RunStatus::abandoned
+                                   ? json(nullptr)
+                                   : json(core::to_string(r.result.reason))},
                {"point", plan.runs[k].point},
                {"wall_s", r.result.wall_s},
                {"summary", summary}};
@@ -118,6 +137,11 @@ json report_json(const StudyOutcome& o, const std::string& db_path) {
     j["calibration_id"] = rep.calibration_id;
   }
   if (!rep.calibration_error.empty()) j["calibration_error"] = rep.calibration_error;
+  if (rep.interrupted) {
+    j["interrupted"] = signal_name(rep.interrupted);
+    j["abandoned"] = rep.abandoned;
+    j["not_run"] = rep.not_run;
+  }
   if (!rep.workers.empty()) {
     json w = json::array();
     for (const auto& x : rep.workers)
@@ -143,6 +167,7 @@ StudyOutcome run_study(const StudySpec& spec, db::Store& store, const StudyOptio
   ro.threads = opt.threads;
   ro.progress = progress;
   ro.remote = opt.remote;
+  ro.stop = opt.stop;
   out.report = run_plan(out.plan, store, ro);
   for (const auto& o : out.report.outcomes)
     if (o.run_id && core::is_failure(o.result.reason)) ++out.unstable;

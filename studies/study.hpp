@@ -21,10 +21,11 @@
 namespace dca::studies {
 
 struct StudyOptions {
-  bool plan_only = false;            // plan and say what the store holds; run nothing
-  int jobs = 0;                      // runs at a time; 0 = choose
-  int threads = 0;                   // threads per run; 0 = choose
-  RemoteExecutor* remote = nullptr;  // the MPI dispatcher of a distributed study (rank 0)
+  bool plan_only = false;             // plan and say what the store holds; run nothing
+  int jobs = 0;                       // runs at a time; 0 = choose
+  int threads = 0;                    // threads per run; 0 = choose
+  RemoteExecutor* remote = nullptr;   // the MPI dispatcher of a distributed study (rank 0)
+  const StopRequest* stop = nullptr;  // a Ctrl-C or SIGTERM: stop early, store what ended
 };
 
 struct StudyOutcome {
@@ -54,8 +55,13 @@ StudyOutcome run_study(const StudySpec& spec, db::Store& store, const StudyOptio
 double predicted_wall_s(const StudyOutcome& o, bool at_most = false);
 
 // The summary dca study --json prints: planned, reused, ran, failed, each
-// run's status and summary, the calibration; `db_path` as the user named it.
+// run's status and summary, the calibration, and after a stop request
+// "interrupted" (the signal's name), abandoned and not_run; `db_path` as the
+// user named it.
 nlohmann::json to_json(const StudyOutcome& o, const std::string& db_path);
+
+// SIGINT, SIGTERM, or "request" for a caller's stop (-1).
+std::string signal_name(int signal);
 
 // A suite spec ({"name", "description", "cost", "steps": [spec files]}) runs
 // its steps in order into one store, so that a later step can use an earlier

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "core/version.hpp"
@@ -34,6 +35,10 @@ const char* to_string(RunStatus s) {
       return "ran";
     case RunStatus::failed:
       return "failed";
+    case RunStatus::abandoned:
+      return "abandoned";
+    case RunStatus::not_run:
+      return "not_run";
   }
   return "ran";
 }
@@ -199,16 +204,49 @@ class ProgressTracker {
   Clock::time_point last_report_ = Clock::now() - std::chrono::hours(1);
 };
 
+double seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+// Whether a run in flight goes on after a stop request: only if its own rate
+// says it ends within the grace time counted from when this process first
+// saw the request (a run without a rate yet, under 5 % done, does not).
+class StopGrace {
+ public:
+  explicit StopGrace(const StopRequest* stop) : stop_(stop) {}
+  bool requested() const { return stop_ && stop_->requested(); }
+  bool keep_going(Clock::time_point started, double fraction) {
+    if (!requested()) return true;
+    const auto now = Clock::now();
+    Clock::time_point seen;
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      if (!seen_) seen_ = now;
+      seen = *seen_;
+    }
+    const double since = seconds(now - seen), grace = stop_->grace_s;
+    if (since >= grace || fraction < 0.05) return false;
+    const double rest = seconds(now - started) * (1 - fraction) / fraction;
+    return since + rest <= grace;
+  }
+
+ private:
+  const StopRequest* stop_;
+  std::mutex mu_;
+  std::optional<Clock::time_point> seen_;
+};
+
 // The runs `todo` in this process, rep.parallel.jobs at a time.
 void run_here(const Plan& plan, const std::vector<std::size_t>& todo, const StudyReport& rep,
-              std::mutex& mu, ProgressTracker& progress, const FinishFn& finish) {
+              std::mutex& mu, ProgressTracker& progress, const FinishFn& finish, StopGrace& grace) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr fatal;  // the first error that is not a run's own (guarded by mu)
   auto worker = [&] {
     for (;;) {
+      if (stop || grace.requested()) return;
       const std::size_t slot = next.fetch_add(1);
-      if (slot >= todo.size() || stop) return;
+      if (slot >= todo.size()) return;
       const std::size_t k = todo[slot];
       try {
         const double t_end = std::max(expected_sim_time(plan.runs[k].scene), 1e-300);
@@ -217,11 +255,17 @@ void run_here(const Plan& plan, const std::vector<std::size_t>& todo, const Stud
           progress.started(k);
           progress.report(false);
         }
-        ExecutedRun e = execute_run(plan.runs[k], rep.parallel.threads, [&](double t) {
-          std::lock_guard<std::mutex> lk(mu);
-          progress.advanced(k, t / t_end);
-          progress.report(false);
-        });
+        const auto started = Clock::now();
+        double fraction = 0;
+        ExecutedRun e = execute_run(
+            plan.runs[k], rep.parallel.threads,
+            [&](double t) {
+              fraction = t / t_end;
+              std::lock_guard<std::mutex> lk(mu);
+              progress.advanced(k, fraction);
+              progress.report(false);
+            },
+            [&] { return grace.keep_going(started, fraction); });
         finish(k, std::move(e));
       } catch (...) {
         // The store failed: stop the study, whatever the run did.
@@ -291,6 +335,7 @@ StudyReport run_plan_in(const Plan& plan, db::Store* store, const RunOptions& op
   // A second lock for the store, so that a store write waiting on another
   // process's lock does not stall the others' progress.
   std::mutex store_mu;
+  std::vector<char> finished(plan.runs.size(), 0);  // guarded by mu
   const FinishFn finish = [&](std::size_t k, ExecutedRun&& e) {
     RunOutcome o = std::move(e.outcome);
     o.recorded = e.record.has_value();
@@ -303,16 +348,26 @@ StudyReport run_plan_in(const Plan& plan, db::Store* store, const RunOptions& op
     progress.finished(k, o);
     if (o.status == RunStatus::ran) ++rep.ran;
     if (o.status == RunStatus::failed) ++rep.failed;
+    if (o.status == RunStatus::abandoned) ++rep.abandoned;
+    finished[k] = 1;
     rep.outcomes[k] = std::move(o);
     progress.report(true);
   };
+  StopGrace grace(opt.stop);
   if (opt.remote)
     run_remote(plan, todo, opt, rep, mu, progress, finish);
   else
-    run_here(plan, todo, rep, mu, progress, finish);
+    run_here(plan, todo, rep, mu, progress, finish, grace);
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (plan.spec.type != StudyType::sweep && !plan.runs.empty())
+  if (grace.requested()) rep.interrupted = opt.stop->signal();
+  for (std::size_t k : todo)
+    if (!finished[k]) {
+      rep.outcomes[k].status = RunStatus::not_run;
+      ++rep.not_run;
+    }
+  // A calibration needs all its runs: an interrupted one is fitted on resume.
+  if (plan.spec.type != StudyType::sweep && !plan.runs.empty() && !rep.interrupted)
     finish_calibration(plan, store, rep);
   return rep;
 }

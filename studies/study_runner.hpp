@@ -16,11 +16,14 @@
 #include "core/run_result.hpp"
 #include "db/store.hpp"
 #include "studies/planner.hpp"
+#include "studies/stop_request.hpp"
 #include "studies/study_progress.hpp"
 
 namespace dca::studies {
 
-enum class RunStatus { reused, ran, failed };
+// abandoned: in flight when the study was asked to stop, and stopped (not
+// stored); not_run: not started before the stop.
+enum class RunStatus { reused, ran, failed, abandoned, not_run };
 const char* to_string(RunStatus s);
 
 struct RunOutcome {
@@ -43,9 +46,12 @@ struct ExecutedRun {
   std::vector<db::SampleRecord> samples;
   std::optional<db::SnapshotRecord> snapshot;
 };
-// `sim_time` is called with the simulated time now and then (every 0.5 s at most).
+// `sim_time` is called with the simulated time now and then (every 0.5 s at
+// most), and so is `keep_going`: when it returns false the run is abandoned
+// (status abandoned, no record).
 ExecutedRun execute_run(const PlannedRun& run, int threads,
-                        const std::function<void(double)>& sim_time = {});
+                        const std::function<void(double)>& sim_time = {},
+                        const std::function<bool()>& keep_going = {});
 // The simulated time a run is expected to reach (for its progress fraction).
 double expected_sim_time(const core::Scene& s);
 // A stored record as the result a fresh run returns (without samples).
@@ -72,7 +78,8 @@ struct RunOptions {
   int cores = 0;    // 0 = the machine's
   StudyProgressFn progress;
   double progress_interval_s = 1.0;
-  RemoteExecutor* remote = nullptr;  // set: the runs execute there, this process stores them
+  RemoteExecutor* remote = nullptr;   // set: the runs execute there, this process stores them
+  const StopRequest* stop = nullptr;  // set: watched between runs and within them
 };
 
 // The cores a study uses when not told: the processors OpenMP sees.
@@ -105,6 +112,10 @@ struct StudyReport {
   nlohmann::json calibration;        // a calibration study's result (null otherwise)
   std::int64_t calibration_id = 0;
   std::string calibration_error;
+  // A stop request ended the study early: its signal (-1: a caller's), the
+  // runs abandoned in flight and those never started.
+  int interrupted = 0;
+  std::size_t abandoned = 0, not_run = 0;
 };
 
 StudyReport run_plan(const Plan& plan, db::Store& store, const RunOptions& opt = {});

@@ -1,6 +1,7 @@
 // Helpers for tests that start dca as a child process and read its store.
 #pragma once
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +36,30 @@ inline pid_t spawn(const std::vector<std::string>& args, const char* env_key = n
     _exit(127);
   }
   return pid;
+}
+
+// The same with stdout and stderr going to the file `log`.
+inline pid_t spawn_logged(const std::vector<std::string>& args, const std::string& log,
+                          const char* env_key = nullptr, const char* env_value = nullptr) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (env_key) setenv(env_key, env_value, 1);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) dup2(fd, STDOUT_FILENO), dup2(fd, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
 }
 
 inline int wait_exit(pid_t pid) {

@@ -13,8 +13,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
@@ -414,6 +416,151 @@ TEST_CASE("Study: a study killed with SIGKILL keeps every stored run whole and r
     CHECK(scalar(store, "SELECT max(seq) FROM samples WHERE run_id = " + id) ==
           static_cast<std::int64_t>(fresh.samples.size()) - 1);
   }
+}
+
+namespace {
+
+// Each stored run's summary by hash: what two stores are compared by.
+std::map<std::string, std::string> summaries(dca::db::Store& store) {
+  std::map<std::string, std::string> out;
+  dca::db::Statement st(store.database(), "SELECT hash, summary_json FROM runs");
+  while (st.step()) out[st.column_text(0)] = st.column_text(1);
+  return out;
+}
+
+// crash_spec with a third run of about 2 s: in flight when the test signals.
+json interrupt_spec() {
+  json spec = crash_spec();
+  spec["vary"][0]["values"][2] = 0.08;
+  return spec;
+}
+
+// dca study on a spec, stopped by `sig` (twice for `twice`) once `after` runs
+// are stored; its exit status and output.
+struct Stopped {
+  int rc;
+  std::string log;
+};
+Stopped stop_study(const TempPath& db, const std::string& spec, int sig, std::int64_t after,
+                   const std::string& grace, bool twice = false) {
+  TempPath log(".log");
+  const pid_t pid = spawn_logged({DCA_EXE, "study", spec, "--db", db.str(), "--jobs", "1",
+                                  "--threads", "1", "--grace", grace, "-q"},
+                                 log.str());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (stored_runs(db.str()) < after && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, sig);
+  if (twice) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    kill(pid, sig);
+  }
+  const int rc = wait_exit(pid);
+  return {rc, read_text(log.str())};
+}
+
+}  // namespace
+
+TEST_CASE("Study: SIGINT and SIGTERM stop a study: 130 / 143, a resume hint, nothing half-stored",
+          "[study][crash]") {
+  TempPath spec_file(".json"), ref_db;
+  const json spec = interrupt_spec();
+  write_file(spec_file.str(), spec.dump());
+  dca::db::Store ref(ref_db.str());
+  run_plan(plan_of(spec, &ref), ref);
+  const auto want = summaries(ref);
+  REQUIRE(want.size() == 6);
+  for (const auto& [sig, code, grace] :
+       {std::tuple{SIGINT, 130, "5"}, std::tuple{SIGTERM, 143, "0"}}) {
+    TempPath db;
+    const auto s = stop_study(db, spec_file.str(), sig, 2, grace);
+    INFO(s.log);
+    CHECK(s.rc == code);
+    CHECK(s.log.find("dca: stopping: no new runs") != std::string::npos);
+    CHECK(s.log.find(sig == SIGINT ? "interrupted by SIGINT" : "interrupted by SIGTERM") !=
+          std::string::npos);
+    CHECK(s.log.find("Resume (stored runs are reused):\n  dca study " + spec_file.str() + " --db " +
+                     db.str()) != std::string::npos);
+    dca::db::Store store(db.str());
+    CHECK(integrity(store) == "ok");
+    const std::int64_t before = store.run_count();
+    CHECK(before >= 2);
+    CHECK(before < 6);
+    // The 2 s run in flight: with --grace 5 it ends and is stored, with
+    // --grace 0 it is abandoned (not stored) and runs on resume.
+    CHECK(s.log.find(sig == SIGINT ? "0 abandoned in flight" : "1 abandoned in flight") !=
+          std::string::npos);
+    if (sig == SIGINT) CHECK(before == 3);
+    CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+          0);
+    const auto rep = run_plan(plan_of(spec, &store), store);
+    CHECK(rep.reused == static_cast<std::size_t>(before));
+    CHECK(rep.ran == 6 - static_cast<std::size_t>(before));
+    CHECK(summaries(store) == want);  // as an uninterrupted study stored them
+  }
+}
+
+TEST_CASE("Study: a second SIGINT ends the study at once and leaves the store whole",
+          "[study][crash]") {
+  TempPath spec_file(".json"), db;
+  const json spec = crash_spec();
+  write_file(spec_file.str(), spec.dump());
+  const auto s = stop_study(db, spec_file.str(), SIGINT, 2, "1000", true);
+  INFO(s.log);
+  CHECK(s.rc == -SIGINT);
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  CHECK(store.run_count() < 6);
+  CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+        0);
+  const auto rep = run_plan(plan_of(spec, &store), store);
+  CHECK(rep.reused + rep.ran == 6);
+}
+
+TEST_CASE("Study: a store that cannot grow stops the study, names the store, keeps every run",
+          "[study][crash]") {
+  TempPath spec_file(".json"), ref_db, empty_db, db, log(".log");
+  const json spec = crash_spec();
+  write_file(spec_file.str(), spec.dump());
+  dca::db::Store ref(ref_db.str());
+  run_plan(plan_of(spec, &ref), ref);
+  const auto want = summaries(ref);
+  // Room for about half the runs: SQLite then answers SQLITE_FULL, as a full disk does.
+  const std::int64_t full = scalar(ref, "PRAGMA page_count");
+  std::int64_t empty = 0;
+  {
+    dca::db::Store e(empty_db.str());
+    empty = scalar(e, "PRAGMA page_count");
+  }
+  const std::string pages = std::to_string(empty + (full - empty) / 2);
+  INFO("pages: empty " << empty << ", 6 runs " << full << ", allowed " << pages);
+  const pid_t pid = spawn_logged(
+      {DCA_EXE, "study", spec_file.str(), "--db", db.str(), "--jobs", "1", "--threads", "1", "-q"},
+      log.str(), "DCA_FAULT_STORE_MAX_PAGES", pages.c_str());
+  CHECK(wait_exit(pid) == 1);
+  const std::string out = read_text(log.str());
+  INFO(out);
+  CHECK(out.find("dca: error: database '" + db.str() + "'") != std::string::npos);
+  CHECK(out.find("database or disk is full (the store cannot grow") != std::string::npos);
+  dca::db::Store store(db.str());
+  CHECK(integrity(store) == "ok");
+  const std::int64_t before = store.run_count();
+  CHECK(before >= 1);
+  CHECK(before < 6);
+  CHECK(scalar(store, "SELECT count(*) FROM samples WHERE run_id NOT IN (SELECT id FROM runs)") ==
+        0);
+  // What was stored is whole: each run's samples as in the reference store.
+  for (const auto& [hash, summary] : summaries(store)) {
+    CHECK(want.at(hash) == summary);
+    const std::string q =
+        "SELECT count(*) FROM samples s JOIN runs r ON r.id = s.run_id WHERE "
+        "r.hash = '" +
+        hash + "'";
+    CHECK(scalar(store, q) == scalar(ref, q));
+  }
+  const auto rep = run_plan(plan_of(spec, &store), store);
+  CHECK(rep.reused == static_cast<std::size_t>(before));
+  CHECK(summaries(store) == want);
 }
 
 TEST_CASE("Study: a process killed inside a run's transaction leaves no trace of that run",

@@ -9,10 +9,14 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <map>
 #include <numeric>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "calibration/correlations.hpp"
@@ -221,14 +225,41 @@ std::string run_study(const std::string& source, bool is_text, const std::string
   opt.jobs = jobs;
   opt.threads = threads;
   StudyCallback cb{progress, nullptr};
+  // The study runs on a thread of its own while this one watches for Ctrl-C
+  // (Python's handler only runs on the main thread): the first one asks the
+  // study to stop as dca study's SIGINT does, and KeyboardInterrupt is raised
+  // once the study has stored what ended.
+  dca::studies::StopRequest stop;
+  opt.stop = &stop;
   json out;
+  std::exception_ptr failure;
+  std::atomic<bool> done{false};
+  std::unique_ptr<py::error_already_set> interrupt;
   {
     const auto bridge = cb.bridge();
     py::gil_scoped_release nogil;
-    dca::db::Store store = open_store(db_path);
-    const auto o = dca::studies::run_study(spec, store, opt, bridge);
-    out = dca::studies::to_json(o, db_path);
+    std::thread study([&] {
+      try {
+        dca::db::Store store = open_store(db_path);
+        const auto o = dca::studies::run_study(spec, store, opt, bridge);
+        out = dca::studies::to_json(o, db_path);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      done = true;
+    });
+    while (!done) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      py::gil_scoped_acquire gil;
+      if (!interrupt && PyErr_CheckSignals() != 0) {
+        interrupt = std::make_unique<py::error_already_set>();
+        stop.request(SIGINT);
+      }
+    }
+    study.join();
   }
+  if (interrupt) throw *interrupt;
+  if (failure) std::rethrow_exception(failure);
   if (cb.error) throw *cb.error;
   return out.dump();
 }

@@ -247,3 +247,35 @@ def test_ctrl_c_ends_a_run_with_keyboard_interrupt():
     out, _ = p.communicate(timeout=30)
     assert p.returncode == 7 and "interrupted" in out
     assert time.monotonic() - t0 < 5
+
+
+def test_ctrl_c_stops_a_study_and_the_same_call_resumes(tmp_path):
+    import signal
+    import sys
+    import time
+    spec = {"name": "py_stop", "scene": DROP, "stop": {"steady": None},
+            "set": {"time.t_max": 0.01},
+            "vary": [{"param": "alpha1",
+                      "values": [1e-4, 2e-4, 3e-4, 4e-4, 5e-4, 6e-4]}]}
+    spec_file = tmp_path / "spec.json"
+    spec_file.write_text(json.dumps(spec))
+    db = tmp_path / "stop.db"
+    code = ("import dca, sys\n"
+            "print('started', flush=True)\n"
+            "try:\n"
+            f"    dca.study({str(spec_file)!r}, {str(db)!r}, jobs=1,"
+            " threads=1)\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True)\n"
+            "    sys.exit(7)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                         text=True, env=os.environ)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 7 and "interrupted" in out
+    stored = len(dca.Store(db).runs())
+    assert stored < 6
+    again = dca.study(spec_file, db, jobs=1, threads=1)
+    assert again["reused"] == stored and again["ran"] == 6 - stored
