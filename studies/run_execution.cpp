@@ -136,7 +136,9 @@ ExecutedRun execute_run(const PlannedRun& pr, int threads,
     e.snapshot = snapshot_of(sim.particles(), o.result.t);
     o.status = core::is_failure(o.result.reason) ? RunStatus::failed : RunStatus::ran;
     if (o.status == RunStatus::failed) o.error = e.record->termination + ": " + o.result.detail;
-    o.result.samples.clear();  // stored; the report keeps the summary
+    // Stored; the report keeps the summary. Freed, not cleared: a study of
+    // many runs holds every outcome to its end.
+    std::vector<core::Sample>().swap(o.result.samples);
   } catch (const RunAbandoned&) {
     o = RunOutcome{};
     o.status = RunStatus::abandoned;
