@@ -221,6 +221,7 @@ struct StudyArgs {
   int jobs = 0;
   double worker_timeout = 600;
   double grace = 5;
+  int ranks = 1;  // under mpirun: the job's size, for the resume hint
 };
 
 // The exit code: 1 for a calibration that could not be fitted, 2 for failed
@@ -258,6 +259,7 @@ int stopped(const StudyArgs& a, const Common& c, const json& j) {
   else
     add(j);
   std::string resume = "dca study " + shell_word(a.spec) + " --db " + shell_word(a.db);
+  if (a.ranks > 1) resume = "mpirun -n " + std::to_string(a.ranks) + " " + resume;
   if (a.jobs) resume += " --jobs " + std::to_string(a.jobs);
   if (c.threads) resume += " --threads " + std::to_string(c.threads);
   std::fprintf(stderr,
@@ -341,10 +343,20 @@ int study_or_suite(const StudyArgs& a, const Common& c, studies::mpi::Session& m
     rc = g_stop.requested() && !a.plan_only ? stopped(a, c, j) : study_rc(a, j);
   }
   end_if_lost(mpi, remote);
+  // Stopped with runs still on worker ranks: they would block sending their
+  // results to a rank 0 that no longer listens, and MPI could not finalize.
+  if (g_stop.requested() && remote && remote->in_flight() > 0) {
+    std::fprintf(stderr,
+                 "[mpi] %zu run(s) still on worker ranks after --grace: ending the job (they "
+                 "run again on resume)\n",
+                 remote->in_flight());
+    remote.reset();
+    mpi.abort_job(rc);
+  }
   return rc;
 }
 
-int cmd_study(const StudyArgs& a, const Common& c) {
+int cmd_study(StudyArgs a, const Common& c) {
   const int launched = studies::mpi::launched_size();
   if (launched > 1 && !studies::mpi::built_with_mpi())
     throw std::invalid_argument(
@@ -354,6 +366,7 @@ int cmd_study(const StudyArgs& a, const Common& c) {
   // Rank 0 plans, stores and hands out runs; the other ranks only run them.
   studies::mpi::Session mpi;
   if (mpi.distributed() && mpi.rank() != 0) return studies::mpi::serve_runs(mpi);
+  a.ranks = mpi.size();
   if (mpi.distributed() && a.jobs > 0)
     throw std::invalid_argument("--jobs: not with mpirun; each worker rank runs one run at a time");
   std::unique_ptr<studies::RemoteExecutor> remote;

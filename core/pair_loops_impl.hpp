@@ -209,7 +209,7 @@ void density_cell(long c, const CellList<Dim>& cells, const PackedParticles<Dim,
         const Real r2 = dx0 * dx0 + dx1 * dx1 + dx2 * dx2;
         const Real sq = r2 * ih2;
         const Real wk = fast_exp(-sq) + (c1 * sq - c0);
-        const Real w = (j < e) & (r2 < rk2) ? wk : Real(0);
+        const Real w = ((j < e) & (r2 < rk2)) ? wk : Real(0);
         sum += M[j] * w;
         RL[j - f] += mi * w;
       }
@@ -493,7 +493,7 @@ Vec<Dim> particle_force(std::uint32_t i, const typename CellList<Dim>::Ranges& r
       // A solid's entry receives one too (it is never read: solids are kinematic),
       // and behind i the buffer's entries only zeros (no branch in the loop).
       {
-        const Real k = ahead & (j < e) ? mi * IM[j] : Real(0);
+        const Real k = (ahead & (j < e)) ? mi * IM[j] : Real(0);
         R0[j - f] -= k * t0, R1[j - f] -= k * t1;
         if constexpr (Dim > 2) R2[j - f] -= k * t2;
       }

@@ -4,9 +4,11 @@
 #   (no flag)    dca, dca_tests and the fuzz targets in ./build-asan; ctest less
 #                the long physics validations in tests/sanitizer_skip.txt
 #   --all        the same with every test
-#   --ci         what CI runs (scripts/test.sh): the engine-free sanitizer tests
-#                (label sanitizer_ci: parsers, bad input, store, fits, neighbour
-#                search) and the fuzz targets, in ./build-asan-ci
+#   --ci         what CI runs (scripts/test.sh): the sanitizer tests (label
+#                sanitizer_ci: parsers, bad input, store, fits, neighbour
+#                search; the engine briefly: every scene, force, probe and
+#                pair-loop precision, and the study runner) and the fuzz
+#                targets, in ./build-asan-ci
 #   --fuzz-only  build and run the fuzz targets only
 # Fails on a failing test, any sanitizer report (also from a dca process a test
 # starts) and any fuzz finding. tests/fuzz/README.md describes it.
@@ -55,7 +57,7 @@ start=$SECONDS
 fuzz_bins=()
 for t in "${DCA_FUZZ_TARGETS[@]}"; do fuzz_bins+=("fuzz_$t"); done
 case "$mode" in
-  ci) targets=(dca_sanitizer_tests "${fuzz_bins[@]}") ;;
+  ci) targets=(dca_sanitizer_tests dca_sanitizer_engine_tests "${fuzz_bins[@]}") ;;
   fuzz_only) targets=("${fuzz_bins[@]}") ;;
   *) targets=(dca dca_tests "${fuzz_bins[@]}") ;;
 esac

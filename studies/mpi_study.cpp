@@ -17,6 +17,7 @@
 #include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -128,18 +129,31 @@ class Dispatcher : public RemoteExecutor {
   }
   int workers() const override { return size_ - 1; }
   std::size_t in_flight() const override { return in_flight_.size(); }
+  std::vector<std::size_t> in_flight_runs() const override {
+    std::vector<std::size_t> out;
+    for (const auto& [rank, k] : in_flight_) out.push_back(k);
+    return out;
+  }
   int default_threads() const override { return threads_ > 0 ? threads_ : g_threads_here; }
 
   void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
                const std::function<void(std::size_t, ExecutedRun&&)>& done,
-               const std::function<void(const std::vector<WorkerState>&)>& report) override {
+               const std::function<void(const std::vector<WorkerState>&)>& report,
+               const StopRequest* stop) override {
     std::deque<std::size_t> queue(todo.begin(), todo.end());
     std::map<int, std::size_t>& in_flight = in_flight_;  // rank -> plan index
     in_flight.clear();
     std::vector<bool> finished(plan.runs.size(), false);
     auto last_report = Clock::now() - std::chrono::hours(1);
     auto workers_view = [&] { return std::vector<WorkerState>(state_.begin() + 1, state_.end()); };
+    std::optional<Clock::time_point> stop_seen;
     while (!queue.empty() || !in_flight.empty()) {
+      if (stop && stop->requested()) {
+        if (!stop_seen) stop_seen = Clock::now();
+        queue.clear();
+        if (std::chrono::duration<double>(Clock::now() - *stop_seen).count() >= stop->grace_s)
+          break;  // the runs still out are abandoned; the caller ends the job
+      }
       for (int r = 1; r < size_ && !queue.empty(); ++r) {
         WorkerState& w = state_[static_cast<std::size_t>(r)];
         if (w.lost || in_flight.count(r)) continue;

@@ -297,13 +297,15 @@ void run_remote(const Plan& plan, const std::vector<std::size_t>& todo, const Ru
                                   : std::to_string(rep.parallel.jobs) + " MPI worker rank(s), " +
                                         std::to_string(rep.parallel.threads) +
                                         " thread(s) per run, runs handed out as workers free up";
-  opt.remote->run_all(plan, todo, rep.parallel.threads, finish,
-                      [&](const std::vector<WorkerState>& w) {
-                        std::lock_guard<std::mutex> lk(mu);
-                        rep.workers = w;
-                        progress.workers(w);
-                        progress.report(false);
-                      });
+  opt.remote->run_all(
+      plan, todo, rep.parallel.threads, finish,
+      [&](const std::vector<WorkerState>& w) {
+        std::lock_guard<std::mutex> lk(mu);
+        rep.workers = w;
+        progress.workers(w);
+        progress.report(false);
+      },
+      opt.stop);
 }
 
 // Both run_plan and run_plan_unstored: `store` null keeps nothing.
@@ -361,6 +363,13 @@ StudyReport run_plan_in(const Plan& plan, db::Store* store, const RunOptions& op
 
   rep.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (grace.requested()) rep.interrupted = opt.stop->signal();
+  if (opt.remote && rep.interrupted)
+    for (std::size_t k : opt.remote->in_flight_runs()) {
+      rep.outcomes[k].status = RunStatus::abandoned;
+      rep.outcomes[k].error = "abandoned on its worker rank: the study was asked to stop";
+      ++rep.abandoned;
+      finished[k] = 1;
+    }
   for (std::size_t k : todo)
     if (!finished[k]) {
       rep.outcomes[k].status = RunStatus::not_run;

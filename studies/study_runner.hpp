@@ -65,11 +65,16 @@ class RemoteExecutor {
   virtual int default_threads() const = 0;
   // Runs handed out and not yet back (non-zero when run_all left by an error).
   virtual std::size_t in_flight() const = 0;
+  // Their plan indices.
+  virtual std::vector<std::size_t> in_flight_runs() const = 0;
   // Executes the listed runs of the plan. `done` is called on this thread with
-  // each run as it ends; `state` with the workers' state now and then.
+  // each run as it ends; `state` with the workers' state now and then. After
+  // a stop request no run is handed out, and those out are waited for up to
+  // the request's grace time; in_flight() then says how many are still out.
   virtual void run_all(const Plan& plan, const std::vector<std::size_t>& todo, int threads,
                        const std::function<void(std::size_t, ExecutedRun&&)>& done,
-                       const std::function<void(const std::vector<WorkerState>&)>& state) = 0;
+                       const std::function<void(const std::vector<WorkerState>&)>& state,
+                       const StopRequest* stop = nullptr) = 0;
 };
 
 struct RunOptions {

@@ -147,6 +147,16 @@ if(DCA_SANITIZE)
   target_compile_definitions(dca_sanitizer_tests PRIVATE DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(dca_sanitizer_tests TEST_PREFIX "sanitizer: "
                        WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
+  # The engine and the study runner, briefly (tests/test_engine_sanitized.cpp):
+  # every scene, force, probe and pair-loop precision for a few dozen steps.
+  add_executable(dca_sanitizer_engine_tests main.cpp test_engine_sanitized.cpp)
+  target_include_directories(dca_sanitizer_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(dca_sanitizer_engine_tests PRIVATE dca_studies dca_scene_io
+                        Catch2::Catch2)
+  target_compile_definitions(dca_sanitizer_engine_tests PRIVATE
+                             DCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(dca_sanitizer_engine_tests TEST_PREFIX "sanitizer: "
+                       WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS sanitizer_ci)
 endif()
 
 # The Python module (cli/python) under pytest: its results against the CLI's.

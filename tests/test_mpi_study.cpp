@@ -5,7 +5,11 @@
 #ifdef DCA_MPIEXEC
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
 
 #include "tests/process_helpers.hpp"
 #include "tests/temp_path.hpp"
@@ -84,6 +88,57 @@ TEST_CASE("MPI: a worker killed mid-study loses only runs in flight; the same co
   CHECK(store.run_count() == 6);
   CHECK(scalar(store, "SELECT count(DISTINCT hash) FROM runs") == 6);
   CHECK(scalar(store, "SELECT count(*) FROM study_runs") == 6);
+  CHECK(results_by_hash(db.str()) == results_by_hash(ref.str()));
+}
+
+namespace {
+
+// The pid of the job's rank 0 for the store `db` (its environment names its rank).
+pid_t rank0_of(const std::string& db) {
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmd = read_text(e.path().string() + "/cmdline");
+    if (cmd.find(db) == std::string::npos || cmd.find("study") == std::string::npos ||
+        cmd.find(DCA_MPIEXEC) != std::string::npos)
+      continue;
+    const std::string env = read_text(e.path().string() + "/environ");
+    if (env.find(std::string("OMPI_COMM_WORLD_RANK=0") + '\0') != std::string::npos)
+      return static_cast<pid_t>(std::stol(name));
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("MPI: SIGTERM to rank 0 stops the study: 143, the mpirun resume hint, a whole store",
+          "[mpi][crash]") {
+  TempPath ref, db, spec(".json"), log(".log");
+  json s = mpi_spec();
+  s["vary"][0]["values"] = {0.002, 0.06, 0.061, 0.062, 0.063, 0.064};
+  write_file(spec.str(), s.dump());
+  REQUIRE(wait_exit(spawn(local(spec.str(), ref.str()))) == 0);
+  auto args = mpirun(3, spec.str(), db.str());
+  for (const char* x : {"--grace", "0"}) args.push_back(x);
+  const pid_t job = spawn_logged(args, log.str());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (stored_runs(db.str()) < 1 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const pid_t rank0 = rank0_of(db.str());
+  REQUIRE(rank0 > 0);
+  kill(rank0, SIGTERM);
+  CHECK(wait_exit(job) == 143);
+  const std::string out = read_text(log.str());
+  INFO(out);
+  CHECK(out.find("interrupted by SIGTERM") != std::string::npos);
+  CHECK(out.find("mpirun -n 3 dca study " + spec.str() + " --db " + db.str()) != std::string::npos);
+  {
+    dca::db::Store store(db.str());
+    CHECK(integrity(store) == "ok");
+    CHECK(store.run_count() >= 1);
+    CHECK(store.run_count() < 6);
+  }
+  REQUIRE(wait_exit(spawn(local(spec.str(), db.str()))) == 0);
   CHECK(results_by_hash(db.str()) == results_by_hash(ref.str()));
 }
 
