@@ -20,8 +20,14 @@ dca_asan_build() {
     echo "sanitize: clang++ not found (scripts/setup.sh installs clang)" >&2
     return 1
   fi
+  local launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  fi
   if [ ! -f "$DCA_ASAN_BUILD/CMakeCache.txt" ]; then
     CC=clang CXX=clang++ cmake -S . -B "$DCA_ASAN_BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "${launcher[@]}" \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
       -DDCA_SANITIZE=address,undefined -DDCA_FUZZ=ON -DDCA_BUILD_BENCH=OFF >/dev/null
   fi

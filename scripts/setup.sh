@@ -4,6 +4,9 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
+  # A compiler cache for scripts/build.sh and the sanitizer build: a rebuild of
+  # an unchanged file (another clone of the same commit, as CI's) is a lookup.
+  ccache
   libeigen3-dev libceres-dev libnlopt-cxx-dev
   libsqlite3-dev sqlite3 nlohmann-json3-dev
   catch2 libcli11-dev libbenchmark-dev libomp-dev
