@@ -18,6 +18,7 @@
 #include <thread>
 #include <tuple>
 
+#include "core/physics_version.hpp"
 #include "core/scene_io/scene_json.hpp"
 #include "core/simulation.hpp"
 #include "db/store.hpp"
@@ -450,6 +451,8 @@ Stopped stop_study(const TempPath& db, const std::string& spec, int sig, std::in
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (stored_runs(db.str()) < after && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // The next run has started (and, at about 2 s, is still in flight).
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(pid, sig);
   if (twice) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -515,6 +518,34 @@ TEST_CASE("Study: a second SIGINT ends the study at once and leaves the store wh
         0);
   const auto rep = run_plan(plan_of(spec, &store), store);
   CHECK(rep.reused + rep.ran == 6);
+}
+
+TEST_CASE("Study: runs an older physics version stored are run again, never reused", "[study]") {
+  TempPath db;
+  json spec = small_spec("older_physics");
+  spec["vary"] = {{{"param", "alpha1"}, {"values", {2e-4, 3e-4}}}};
+  dca::db::Store store(db.str());
+  const Plan plan = plan_of(spec, &store);
+  REQUIRE(run_plan(plan, store).ran == 2);
+  // The same runs as the previous physics version would have stored them:
+  // its hash ("dca physics N-1\n" + the canonical scene) and its number.
+  const int older = dca::core::kPhysicsVersion - 1;
+  for (const auto& r : plan.runs) {
+    dca::db::Statement st(store.database(),
+                          "UPDATE runs SET hash = ?1, physics_version = ?2 WHERE hash = ?3");
+    st.bind(1, sha256_hex("dca physics " + std::to_string(older) + "\n" +
+                          canonical_scene(r.scene).dump()));
+    st.bind(2, older);
+    st.bind(3, r.hash);
+    st.step();
+  }
+  const auto rep = run_plan(plan_of(spec, &store), store);
+  CHECK(rep.reused == 0);
+  CHECK(rep.ran == 2);
+  CHECK(store.run_count() == 4);  // the older runs stay, apart
+  CHECK(scalar(store, "SELECT count(*) FROM runs WHERE physics_version = " +
+                          std::to_string(dca::core::kPhysicsVersion)) == 2);
+  for (const auto& o : rep.outcomes) CHECK(o.status == RunStatus::ran);
 }
 
 TEST_CASE("Study: a store that cannot grow stops the study, names the store, keeps every run",
