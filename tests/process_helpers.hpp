@@ -24,11 +24,18 @@ inline void write_file(const std::string& path, const std::string& text) {
   f << text;
 }
 
-inline pid_t spawn(const std::vector<std::string>& args, const char* env_key = nullptr,
-                   const char* env_value = nullptr) {
+// A child running `args` (argv[0] a path), with one environment variable
+// set where env_key is given, and its stdout and stderr in the file `log`
+// where one is given.
+inline pid_t spawn_child(const std::vector<std::string>& args, const char* env_key,
+                         const char* env_value, const char* log) {
   const pid_t pid = fork();
   if (pid == 0) {
     if (env_key) setenv(env_key, env_value, 1);
+    if (log) {
+      const int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) dup2(fd, STDOUT_FILENO), dup2(fd, STDERR_FILENO);
+    }
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -38,21 +45,15 @@ inline pid_t spawn(const std::vector<std::string>& args, const char* env_key = n
   return pid;
 }
 
+inline pid_t spawn(const std::vector<std::string>& args, const char* env_key = nullptr,
+                   const char* env_value = nullptr) {
+  return spawn_child(args, env_key, env_value, nullptr);
+}
+
 // The same with stdout and stderr going to the file `log`.
 inline pid_t spawn_logged(const std::vector<std::string>& args, const std::string& log,
                           const char* env_key = nullptr, const char* env_value = nullptr) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (env_key) setenv(env_key, env_value, 1);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) dup2(fd, STDOUT_FILENO), dup2(fd, STDERR_FILENO);
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return spawn_child(args, env_key, env_value, log.c_str());
 }
 
 inline std::string read_text(const std::string& path) {

@@ -227,32 +227,36 @@ def test_fit_and_inversion_of_a_short_tube_sweep(tmp_path):
     assert "absent" in str(e.value)
 
 
-def test_ctrl_c_ends_a_run_with_keyboard_interrupt():
+def interrupt_after(call, seconds):
+    """Runs `call` (Python text) in a child, sends SIGINT after `seconds`:
+    whether it raised KeyboardInterrupt, and how long the child took after
+    the signal."""
     import signal
     import sys
     import time
     code = ("import dca, sys\n"
             "print('started', flush=True)\n"
             "try:\n"
-            f"    dca.run({TUBE!r}, threads=1)\n"
+            f"    {call}\n"
             "except KeyboardInterrupt:\n"
             "    print('interrupted', flush=True)\n"
             "    sys.exit(7)\n")
     p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
                          text=True, env=os.environ)
     assert p.stdout.readline().strip() == "started"
-    time.sleep(1.5)
+    time.sleep(seconds)
     t0 = time.monotonic()
     p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=30)
-    assert p.returncode == 7 and "interrupted" in out
-    assert time.monotonic() - t0 < 5
+    out, _ = p.communicate(timeout=60)
+    return p.returncode == 7 and "interrupted" in out, time.monotonic() - t0
+
+
+def test_ctrl_c_ends_a_run_with_keyboard_interrupt():
+    interrupted, after = interrupt_after(f"dca.run({TUBE!r}, threads=1)", 1.5)
+    assert interrupted and after < 5
 
 
 def test_ctrl_c_stops_a_study_and_the_same_call_resumes(tmp_path):
-    import signal
-    import sys
-    import time
     spec = {"name": "py_stop", "scene": DROP, "stop": {"steady": None},
             "set": {"time.t_max": 0.01},
             "vary": [{"param": "alpha1",
@@ -260,21 +264,9 @@ def test_ctrl_c_stops_a_study_and_the_same_call_resumes(tmp_path):
     spec_file = tmp_path / "spec.json"
     spec_file.write_text(json.dumps(spec))
     db = tmp_path / "stop.db"
-    code = ("import dca, sys\n"
-            "print('started', flush=True)\n"
-            "try:\n"
-            f"    dca.study({str(spec_file)!r}, {str(db)!r}, jobs=1,"
-            " threads=1)\n"
-            "except KeyboardInterrupt:\n"
-            "    print('interrupted', flush=True)\n"
-            "    sys.exit(7)\n")
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
-                         text=True, env=os.environ)
-    assert p.stdout.readline().strip() == "started"
-    time.sleep(1.0)
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    assert p.returncode == 7 and "interrupted" in out
+    interrupted, _ = interrupt_after(
+        f"dca.study({str(spec_file)!r}, {str(db)!r}, jobs=1, threads=1)", 1.0)
+    assert interrupted
     stored = len(dca.Store(db).runs())
     assert stored < 6
     again = dca.study(spec_file, db, jobs=1, threads=1)
