@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include "core/physics_version.hpp"
 #include "core/run_result.hpp"
 
 using nlohmann::json;
@@ -111,6 +112,9 @@ std::vector<TubeFit> fit_tube_runs(db::Store& store, const TubeFitOptions& opt) 
     const double eta = levers.at("eta_star"), zeta = levers.at("zeta");
     levers.erase("eta_star");
     levers.erase("zeta");
+    // Runs of another physics version are another model: fitted apart from
+    // this engine's, never with them.
+    if (r.physics_version != core::kPhysicsVersion) levers["physics_version"] = r.physics_version;
     if (opt.eta_star && std::abs(eta - *opt.eta_star) > 1e-12 * std::max(1.0, *opt.eta_star))
       continue;
     const std::string dir = scene["substrate"].value("direction", "advancing");

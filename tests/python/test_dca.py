@@ -8,6 +8,7 @@ import json
 import math
 import os
 import shutil
+import sqlite3
 import subprocess
 
 import numpy as np
@@ -225,6 +226,17 @@ def test_fit_and_inversion_of_a_short_tube_sweep(tmp_path):
     with pytest.raises(ValueError) as e:
         dca.fit(db, study="absent")
     assert "absent" in str(e.value)
+    # Runs of another physics version are fitted apart, never together.
+    con = sqlite3.connect(db)
+    con.execute("UPDATE runs SET physics_version = physics_version - 1 "
+                "WHERE json_extract(summary_json, '$.eta_star') = 0")
+    con.commit()
+    con.close()
+    mixed = dca.fit(db, study="py_tube", theta_s_adv=67.0)
+    older = dca.version()["physics_version"] - 1
+    assert [(f["eta_star"], f.get("physics_version")) for f in mixed] == [
+        (0, older), (0.003, None)]
+    assert all(f["n"] == 3 for f in mixed)
 
 
 def interrupt_after(call, seconds):
