@@ -429,10 +429,11 @@ std::map<std::string, std::string> summaries(dca::db::Store& store) {
   return out;
 }
 
-// crash_spec with a third run of about 2 s: in flight when the test signals.
+// crash_spec with a third run of about 2 s (t_max 0.02 took 0.2 s): in
+// flight when the test signals, 0.2 s after the second run is stored.
 json interrupt_spec() {
   json spec = crash_spec();
-  spec["vary"][0]["values"][2] = 0.08;
+  spec["vary"][0]["values"][2] = 0.2;
   return spec;
 }
 
@@ -474,7 +475,7 @@ TEST_CASE("Study: SIGINT and SIGTERM stop a study: 130 / 143, a resume hint, not
   const auto want = summaries(ref);
   REQUIRE(want.size() == 6);
   for (const auto& [sig, code, grace] :
-       {std::tuple{SIGINT, 130, "5"}, std::tuple{SIGTERM, 143, "0"}}) {
+       {std::tuple{SIGINT, 130, "30"}, std::tuple{SIGTERM, 143, "0"}}) {
     TempPath db;
     const auto s = stop_study(db, spec_file.str(), sig, 2, grace);
     INFO(s.log);
@@ -489,7 +490,7 @@ TEST_CASE("Study: SIGINT and SIGTERM stop a study: 130 / 143, a resume hint, not
     const std::int64_t before = store.run_count();
     CHECK(before >= 2);
     CHECK(before < 6);
-    // The 2 s run in flight: with --grace 5 it ends and is stored, with
+    // The 2 s run in flight: with --grace 30 it ends and is stored, with
     // --grace 0 it is abandoned (not stored) and runs on resume.
     CHECK(s.log.find(sig == SIGINT ? "0 abandoned in flight" : "1 abandoned in flight") !=
           std::string::npos);
@@ -506,7 +507,7 @@ TEST_CASE("Study: SIGINT and SIGTERM stop a study: 130 / 143, a resume hint, not
 TEST_CASE("Study: a second SIGINT ends the study at once and leaves the store whole",
           "[study][crash]") {
   TempPath spec_file(".json"), db;
-  const json spec = crash_spec();
+  const json spec = interrupt_spec();
   write_file(spec_file.str(), spec.dump());
   const auto s = stop_study(db, spec_file.str(), SIGINT, 2, "1000", true);
   INFO(s.log);
