@@ -3,7 +3,6 @@
 // of the store's power-law fits, refinement and verification sweeps run as studies).
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -34,29 +33,7 @@ std::vector<std::string> split_params(const std::string& s) {
     out.push_back(s.substr(at, end - at));
     at = end + 1;
   }
-  for (const auto& p : out)
-    if (p != "eta_star" && p != "slip_length" && p != "zeta" && p != "theta_r" && p != "theta_a")
-      throw std::invalid_argument("--param: '" + p +
-                                  "'; allowed eta_star, slip_length, zeta, theta_r, theta_a "
-                                  "(several comma-separated)");
   return out;
-}
-
-void check_flags(const InvertArgs& a) {
-  const auto& r = a.req;
-  split_params(a.param);
-  if (r.direction != "advancing" && r.direction != "receding" && r.direction != "both")
-    throw std::invalid_argument("--direction: '" + r.direction +
-                                "'; allowed advancing, receding, both");
-  if (r.refine > 0 && r.verify.empty())
-    throw std::invalid_argument(
-        "--refine: needs --verify SPEC, the sweep over Ca that each new value is simulated with");
-  if (r.refine < 0 || r.refine > 20)
-    throw std::invalid_argument("--refine: " + std::to_string(r.refine) +
-                                "; allowed 0 .. 20 simulated values");
-  if (!std::filesystem::exists(a.db))
-    throw std::invalid_argument("--db: '" + a.db +
-                                "' does not exist (run dca study and dca fit first)");
 }
 
 // Each sweep's line, progress and parallelism on stderr, as dca study shows them.
@@ -171,10 +148,10 @@ void print_grid_inversion(const InvertArgs& a, const studies::InversionOutcome& 
 }
 
 int cmd_invert(InvertArgs a, const Common& c) {
-  check_flags(a);
   a.req.threads = static_cast<int>(c.threads);
   a.req.params = split_params(a.param);
   a.req.param = a.req.params.front();
+  studies::check_request(a.req, a.db);
   db::Store store(a.db);
   const auto out = studies::invert_lab_curve(store, a.req, sweep_display(a, c));
   if (c.json_out)

@@ -8,7 +8,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -157,11 +156,9 @@ void print_report(const studies::StudyOutcome& o, const std::string& db_path) {
               "wall [s]", "result", "point");
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
     const auto& r = rep.outcomes[k];
-    const bool ended =
-        r.status != studies::RunStatus::not_run && r.status != studies::RunStatus::abandoned;
     std::printf("%5zu %7lld %-9s %-14s %9.1f  %-44s %s\n", k + 1, static_cast<long long>(r.run_id),
-                studies::to_string(r.status), ended ? core::to_string(r.result.reason) : "-",
-                r.result.wall_s,
+                studies::to_string(r.status),
+                studies::ended(r.status) ? core::to_string(r.result.reason) : "-", r.result.wall_s,
                 (r.error.empty() || r.run_id ? headline(r.result) : r.error).c_str(),
                 point_text(plan.runs[k].point).c_str());
   }
@@ -194,12 +191,6 @@ json study_step(const studies::StudySpec& spec, db::Store& store, const std::str
 }
 
 }  // namespace
-
-db::Store open_store(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  return db::Store(path);
-}
 
 namespace {
 

@@ -45,8 +45,7 @@ Verb add_man(CLI::App& app);
 // type, on one line.
 std::string version_line();
 
-// Opens (creating it and its folder if absent) the store a verb writes.
-db::Store open_store(const std::string& path);
+using db::open_store;  // the store a verb writes (db/store.hpp)
 
 // gamma at alpha1, interpolated between the points of a surface-tension
 // calibration's --out JSON; throws std::invalid_argument outside their range.

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <set>
 
 namespace dca::db {
@@ -391,6 +392,12 @@ std::vector<ResultRecord> Store::fits() {
   std::vector<ResultRecord> out;
   while (auto r = read_result("fits", "fit_runs", "fit_id", st)) out.push_back(*r);
   return out;
+}
+
+Store open_store(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  return Store(path);
 }
 
 }  // namespace dca::db

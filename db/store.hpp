@@ -139,4 +139,8 @@ class Store {
 // UTC now as "2026-12-13T20:47:41Z".
 std::string utc_now();
 
+// The store a study writes: opened (and migrated), created with its folder
+// if absent (dca study, dca calibrate --db, the Python module).
+Store open_store(const std::string& path);
+
 }  // namespace dca::db

@@ -323,6 +323,27 @@ json ca_coverage(const std::vector<calibration::LabPoint>& use, double fit_lo, d
           {"extrapolated", lab_lo < fit_lo * (1 - 1e-9) || lab_hi > fit_hi * (1 + 1e-9)}};
 }
 
+void check_request(const InversionRequest& r, const std::string& db_path) {
+  const std::vector<std::string> levers = r.params.empty() ? std::vector{r.param} : r.params;
+  for (const auto& p : levers)
+    if (p != "eta_star" && p != "slip_length" && p != "zeta" && p != "theta_r" && p != "theta_a")
+      throw std::invalid_argument("--param: '" + p +
+                                  "'; allowed eta_star, slip_length, zeta, theta_r, theta_a "
+                                  "(several comma-separated)");
+  if (r.direction != "advancing" && r.direction != "receding" && r.direction != "both")
+    throw std::invalid_argument("--direction: '" + r.direction +
+                                "'; allowed advancing, receding, both");
+  if (r.refine > 0 && r.verify.empty())
+    throw std::invalid_argument(
+        "--refine: needs --verify SPEC, the sweep over Ca that each new value is simulated with");
+  if (r.refine < 0 || r.refine > 20)
+    throw std::invalid_argument("--refine: " + std::to_string(r.refine) +
+                                "; allowed 0 .. 20 simulated values");
+  if (!std::filesystem::exists(db_path))
+    throw std::invalid_argument("--db: '" + db_path +
+                                "' does not exist (run dca study and dca fit first)");
+}
+
 InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req_in,
                                   const InversionWatch& watch) {
   const auto t0 = std::chrono::steady_clock::now();

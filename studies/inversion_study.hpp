@@ -77,6 +77,12 @@ std::int64_t store_inversion_record(db::Store& store, const std::string& study,
 InversionOutcome invert_lab_curve_grid(db::Store& store, const InversionRequest& req,
                                        const InversionWatch& watch);
 
+// The request's levers (params, else param), direction, refine and verify,
+// and that the store `db_path` exists: std::invalid_argument naming the flag
+// (dca invert's) and what it allows. dca invert and the Python module call it
+// before opening the store.
+void check_request(const InversionRequest& req, const std::string& db_path);
+
 // Throws std::invalid_argument naming the flag or file at fault (a bad lab
 // row, too few fits in the store, a --verify that is not a sweep spec).
 InversionOutcome invert_lab_curve(db::Store& store, const InversionRequest& req,

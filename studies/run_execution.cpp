@@ -105,12 +105,10 @@ std::vector<db::SampleRecord> samples_of(const core::RunResult& r) {
   return out;
 }
 
-}  // namespace
-
-namespace {
 // Thrown from the engine's progress callback to leave a run that a stop
 // request abandons; never escapes execute_run.
 struct RunAbandoned {};
+
 }  // namespace
 
 ExecutedRun execute_run(const PlannedRun& pr, int threads,

@@ -103,16 +103,15 @@ json report_json(const StudyOutcome& o, const std::string& db_path) {
     const auto& r = rep.outcomes[k];
     json summary = json::object();
     for (const auto& [key, v] : r.result.summary) summary[key] = finite(v);
-    json rj = {{"index", k + 1},
-               {"hash", plan.runs[k].hash},
-               {"run_id", r.run_id},
-               {"status", to_string(r.status)},
-               {"termination", r.status == RunStatus::not_run || r.status == RunStatus::abandoned
-                                   ? json(nullptr)
-                                   : json(core::to_string(r.result.reason))},
-               {"point", plan.runs[k].point},
-               {"wall_s", r.result.wall_s},
-               {"summary", summary}};
+    json rj = {
+        {"index", k + 1},
+        {"hash", plan.runs[k].hash},
+        {"run_id", r.run_id},
+        {"status", to_string(r.status)},
+        {"termination", ended(r.status) ? json(core::to_string(r.result.reason)) : json(nullptr)},
+        {"point", plan.runs[k].point},
+        {"wall_s", r.result.wall_s},
+        {"summary", summary}};
     if (!r.error.empty()) rj["error"] = r.error;
     runs.push_back(rj);
   }

@@ -25,6 +25,10 @@ namespace dca::studies {
 // stored); not_run: not started before the stop.
 enum class RunStatus { reused, ran, failed, abandoned, not_run };
 const char* to_string(RunStatus s);
+// Whether the run has a termination to show (it was reused or ran to an end).
+inline bool ended(RunStatus s) {
+  return s != RunStatus::abandoned && s != RunStatus::not_run;
+}
 
 struct RunOutcome {
   RunStatus status = RunStatus::ran;

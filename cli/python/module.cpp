@@ -161,13 +161,6 @@ py::tuple run_scene(const std::string& source, bool is_text,
   return py::make_tuple(summary, samples_columns(r.samples), particles);
 }
 
-// Opens (and migrates) the store as dca study does, creating its folder.
-dca::db::Store open_store(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  return dca::db::Store(path);
-}
-
 dca::studies::StudySpec spec_from(const std::string& source, bool is_text,
                                   const std::string& base_dir) {
   if (!is_text) return dca::studies::load_study_spec(source);
@@ -240,7 +233,7 @@ std::string run_study(const std::string& source, bool is_text, const std::string
     py::gil_scoped_release nogil;
     std::thread study([&] {
       try {
-        dca::db::Store store = open_store(db_path);
+        dca::db::Store store = dca::db::open_store(db_path);
         const auto o = dca::studies::run_study(spec, store, opt, bridge);
         out = dca::studies::to_json(o, db_path);
       } catch (...) {
@@ -335,22 +328,7 @@ std::string invert(const std::string& db_path, const std::string& target,
                    const std::string& study, std::optional<double> eta, std::optional<double> gamma,
                    const std::string& verify, int refine, std::optional<double> value_max,
                    int threads) {
-  if (!std::filesystem::exists(db_path))
-    throw std::invalid_argument("db: '" + db_path +
-                                "' does not exist (run dca.study and dca.fit first)");
-  if (params.empty()) throw std::invalid_argument("param: name at least one lever");
-  for (const auto& p : params)
-    if (p != "eta_star" && p != "slip_length" && p != "zeta" && p != "theta_r" && p != "theta_a")
-      throw std::invalid_argument("param: '" + p +
-                                  "'; allowed eta_star, slip_length, zeta, theta_r, theta_a");
-  if (direction != "advancing" && direction != "receding" && direction != "both")
-    throw std::invalid_argument("direction: '" + direction +
-                                "'; allowed advancing, receding, both");
-  if (refine < 0 || refine > 20)
-    throw std::invalid_argument("refine: " + std::to_string(refine) +
-                                "; allowed 0 .. 20 simulated values");
-  if (refine > 0 && verify.empty())
-    throw std::invalid_argument("refine: needs verify, the sweep spec each new value runs with");
+  if (params.empty()) throw std::invalid_argument("--param: name at least one lever");
   dca::studies::InversionRequest req;
   req.target = target;
   req.eta = eta;
@@ -363,6 +341,7 @@ std::string invert(const std::string& db_path, const std::string& target,
   req.refine = refine;
   req.value_max = value_max;
   req.threads = threads;
+  dca::studies::check_request(req, db_path);
   json out;
   {
     py::gil_scoped_release nogil;
